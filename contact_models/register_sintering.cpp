@@ -1,0 +1,44 @@
+// Registers the sintering models and the combinations users may choose with LIGGGHTS' factories,
+// from a static initialiser: linked into liggghts-sinter, or preloaded into the stock liggghts.
+//   pair_style gran model sintering tangential sintering   (and fix wall/gran ... model sintering ...)
+//   pair_style gran model sintering tangential off         (eta = 0 scenes)
+// Any other combination with a sintering model fails with LIGGGHTS' own "Unknown ... model".
+#include "fix_insert_stream.h" // fix_insert_stream_predefined.h, pulled in below, does not include its base
+#include "granular_styles.h"
+#include "normal_model_sintering.h"
+#include "tangential_model_sintering.h"
+
+namespace {
+
+using namespace LIGGGHTS;
+using namespace LIGGGHTS::ContactModels;
+
+template <typename Style>
+PairStyles::IGranularPairStyle *createPair(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent,
+                                           const int64_t hash) {
+  return new PairStyles::Granular<ContactModel<Style>>(lmp, parent, hash);
+}
+
+template <typename Style>
+Walls::IGranularWall *createWall(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran *parent, const int64_t hash) {
+  return new Walls::Granular<ContactModel<Style>>(lmp, parent, hash);
+}
+
+template <int Normal, int Tangential> void registerCombination() {
+  using Style = GranStyle<Normal, Tangential, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT>;
+  PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE, &createPair<Style>);
+  Walls::Factory::instance().addStyle("gran", Style::HASHCODE, &createWall<Style>);
+}
+
+struct RegisterSinteringModels {
+  RegisterSinteringModels() {
+    ContactModels::Factory::instance().addNormalModel("sintering", NORMAL_SINTERING);
+    ContactModels::Factory::instance().addTangentialModel("sintering", TANGENTIAL_SINTERING);
+    registerCombination<NORMAL_SINTERING, TANGENTIAL_SINTERING>();
+    registerCombination<NORMAL_SINTERING, TANGENTIAL_OFF>();
+  }
+};
+
+const RegisterSinteringModels kRegisterSinteringModels;
+
+} // namespace

@@ -1,0 +1,160 @@
+#include "sintering_law.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace sintering {
+
+double diffusionParameter(const Material &material, double temperature) {
+  // Eq. (2c) with D_b = D_0b exp(-Q_b / (R T)).
+  const double boundary_diffusion =
+      material.boundaryDiffusivity * std::exp(-material.activationEnergy / (kGasConstant * temperature));
+  return material.atomicVolume * boundary_diffusion / (kBoltzmann * temperature);
+}
+
+Coefficients makeCoefficients(const Material &material, double temperature) {
+  const double delta_b = diffusionParameter(material, temperature);
+  const double half_angle = 0.5 * material.dihedralAngle;
+  Coefficients c{};
+  c.radiusDriving = kPi * material.surfaceEnergy * 4.0 * (1.0 - std::cos(half_angle));
+  c.neckDriving = kPi * material.surfaceEnergy * std::sin(half_angle);
+  c.normalViscosity = kPi / (8.0 * delta_b);
+  c.tangentialViscosity = material.tangentialViscosity * kPi / (8.0 * delta_b);
+  c.maxNeckRatio = std::sin(half_angle);
+  return c;
+}
+
+double equivalentRadius(double radius1, double radius2) {
+  return 2.0 * radius1 * radius2 / (radius1 + radius2);
+}
+
+double wallEquivalentRadius(double radius) { return 2.0 * radius; }
+
+double neckRadius(const Coefficients &c, double equivalent_radius, double overlap) {
+  if (overlap <= 0.0)
+    return 0.0;
+  return std::min(std::sqrt(2.0 * equivalent_radius * overlap), c.maxNeckRatio * equivalent_radius);
+}
+
+double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius) {
+  return c.radiusDriving * equivalent_radius + c.neckDriving * neck_radius;
+}
+
+double normalDashpot(const Coefficients &c, double neck_radius) {
+  const double a2 = neck_radius * neck_radius;
+  return c.normalViscosity * a2 * a2;
+}
+
+double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius) {
+  return c.tangentialViscosity * neck_radius * neck_radius * equivalent_radius * equivalent_radius;
+}
+
+double stabilityNumber(double dashpot, double dt, double mass) { return dashpot * dt / mass; }
+
+double implicitFactor(double dashpot, double dt, double mass) {
+  return 1.0 / (1.0 + stabilityNumber(dashpot, dt, mass));
+}
+
+double contactMass(double effective_mass, int contacts_i, int contacts_j) {
+  return effective_mass / std::max({contacts_i, contacts_j, 1});
+}
+
+double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j, double lever_arm) {
+  const double l2 = lever_arm * lever_arm;
+  double inverse = 1.0 / mass_i + l2 / inertia_i;
+  if (mass_j > 0.0)
+    inverse += 1.0 / mass_j + l2 / inertia_j;
+  return 1.0 / inverse;
+}
+
+void CoefficientTable::setMaterials(int ntypes, std::vector<Material> materials) {
+  stride_ = ntypes + 1;
+  materials_ = std::move(materials);
+  coefficients_.assign(materials_.size(), Coefficients{});
+  temperature_ = 0.0;
+}
+
+bool CoefficientTable::setTemperature(double temperature) {
+  if (temperature == temperature_)
+    return false;
+  temperature_ = temperature;
+  for (std::size_t k = 0; k < materials_.size(); ++k)
+    coefficients_[k] = makeCoefficients(materials_[k], temperature);
+  return true;
+}
+
+namespace exact {
+
+namespace {
+struct DrivingTerms {
+  double a; // A = 4 (1 - cos(psi/2))
+  double b; // B = sin(psi/2)
+};
+DrivingTerms drivingTerms(double dihedral_angle) {
+  return {4.0 * (1.0 - std::cos(0.5 * dihedral_angle)), std::sin(0.5 * dihedral_angle)};
+}
+// integral_0^x s^5 / (A + B s) ds = (1/A) sum_n (-B/A)^n x^(6+n) / (6+n); B x / A <= cos^2(psi/4)/2 <= 1/2
+// for x <= sin(psi/2), so the series converges at least like 2^-n and has no cancellation.
+double primitive(double x, DrivingTerms d) {
+  const double q = -d.b * x / d.a;
+  double power = std::pow(x, 6);
+  double sum = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const double term = power / (6 + n);
+    sum += term;
+    if (std::fabs(term) <= 1e-18 * std::fabs(sum))
+      break;
+    power *= q;
+  }
+  return sum / d.a;
+}
+} // namespace
+
+double timeUnit(double equivalent_radius, double diffusion_parameter, double surface_energy) {
+  const double r2 = equivalent_radius * equivalent_radius;
+  return r2 * r2 / (8.0 * diffusion_parameter * surface_energy);
+}
+
+double reducedTime(double x0, double x, double dihedral_angle) {
+  const DrivingTerms d = drivingTerms(dihedral_angle);
+  return primitive(x, d) - primitive(x0, d);
+}
+
+double neckRatio(double x0, double reduced_time, double dihedral_angle) {
+  const DrivingTerms d = drivingTerms(dihedral_angle);
+  const double x_max = d.b;
+  const double target = primitive(x0, d) + reduced_time;
+  if (target >= primitive(x_max, d))
+    return x_max;
+  // Newton from the leading-order guess x^6 / (6 A), kept inside the bracket [lo, hi].
+  double lo = x0, hi = x_max;
+  double x = std::clamp(std::pow(6.0 * d.a * target, 1.0 / 6.0), lo, hi);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const double residual = primitive(x, d) - target;
+    if (residual > 0.0)
+      hi = x;
+    else
+      lo = x;
+    const double slope = std::pow(x, 5) / (d.a + d.b * x);
+    double next = slope > 0.0 ? x - residual / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi))
+      next = 0.5 * (lo + hi);
+    if (std::fabs(next - x) <= 1e-15 * x)
+      return next;
+    x = next;
+  }
+  return x;
+}
+
+double overlap(double h0, double t, double equivalent_radius, double diffusion_parameter,
+               double surface_energy, double dihedral_angle) {
+  const double tau = timeUnit(equivalent_radius, diffusion_parameter, surface_energy);
+  const double x0 = std::sqrt(2.0 * h0 / equivalent_radius);
+  const double x = neckRatio(x0, t / tau, dihedral_angle);
+  return 0.5 * x * x * equivalent_radius;
+}
+
+} // namespace exact
+
+} // namespace sintering

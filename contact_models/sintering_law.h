@@ -1,0 +1,112 @@
+// Grain-boundary-diffusion sintering law of Wang & Chen, Acta Mech. Sin. 28 (2012) 146,
+// Eqs. (2a)-(2c), with the conventions of docs/model.md:
+//   h   total overlap R1 + R2 - |x1 - x2| (> 0 overlapping)
+//   R*  = 2 R1 R2 / (R1 + R2)             (Sect. 2.2; R2 -> infinity for a wall: R* = 2 R1)
+//   a   = sqrt(2 R* h)                     (Coble neck, Eq. 2a), capped at R* sin(psi/2)
+//   N   = c_n dh/dt - F_s                  (Eq. 2a, positive = repulsive)
+//   T   = -eta c_t du/dt                   (Eq. 2b)
+// Plain C++ with no LIGGGHTS types: the LIGGGHTS models in normal_model_sintering.h and
+// tangential_model_sintering.h only adapt it.
+#ifndef SINTERING_LAW_H
+#define SINTERING_LAW_H
+
+#include <vector>
+
+namespace sintering {
+
+inline constexpr double kBoltzmann = 1.380649e-23;  // k [J/K]
+inline constexpr double kGasConstant = 8.314462618; // R [J/(mol K)]
+inline constexpr double kPi = 3.14159265358979323846;
+
+// The explicit (velocity-Verlet) dashpot is stable while c dt / m <= 2.
+inline constexpr double kExplicitStabilityLimit = 2.0;
+
+// Table 1 of the paper, per pair of materials, in SI units.
+struct Material {
+  double boundaryDiffusivity; // delta_b D_0b [m^3/s]
+  double activationEnergy;    // Q_b [J/mol]
+  double atomicVolume;        // Omega [m^3]
+  double surfaceEnergy;       // gamma_s [J/m^2]
+  double dihedralAngle;       // psi [rad]
+  double tangentialViscosity; // eta [-], Eq. (2b)
+};
+
+// Coefficients derived from a Material at one temperature, computed once per type pair.
+struct Coefficients {
+  double radiusDriving;       // pi gamma_s 4 (1 - cos(psi/2))  [N/m], times R* in F_s (Eq. 2a)
+  double neckDriving;         // pi gamma_s sin(psi/2)          [N/m], times a in F_s (Eq. 2a)
+  double normalViscosity;     // pi / (8 Delta_b)               c_n = normalViscosity a^4 (Eq. 2a)
+  double tangentialViscosity; // eta pi / (8 Delta_b)           c_t = tangentialViscosity a^2 R*^2 (Eq. 2b)
+  double maxNeckRatio;        // sin(psi/2): the neck stops growing at a = R* sin(psi/2)
+};
+
+// Eq. (2c): Delta_b = Omega delta_b D_0b exp(-Q_b / (R T)) / (k T)  [m^5 / (N s)].
+double diffusionParameter(const Material &material, double temperature);
+
+Coefficients makeCoefficients(const Material &material, double temperature);
+
+// R* = 2 R1 R2 / (R1 + R2) (Sect. 2.2).
+double equivalentRadius(double radius1, double radius2);
+// R* of a sphere on a flat wall, the limit R2 -> infinity.
+double wallEquivalentRadius(double radius);
+
+// Coble neck a = sqrt(2 R* h), capped at R* sin(psi/2); zero for h <= 0.
+double neckRadius(const Coefficients &c, double equivalent_radius, double overlap);
+// F_s = pi gamma_s [4 R* (1 - cos(psi/2)) + a sin(psi/2)], the attraction of Eq. (2a).
+double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius);
+// c_n = pi a^4 / (8 Delta_b), Eq. (2a).
+double normalDashpot(const Coefficients &c, double neck_radius);
+// eta c_t = eta pi a^2 R*^2 / (8 Delta_b), Eq. (2b).
+double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius);
+
+// Dimensionless c dt / m of a dashpot c acting on the mass m over a step dt.
+double stabilityNumber(double dashpot, double dt, double mass);
+// Factor 1 / (1 + c dt / m) that turns the explicit dashpot force F - c v into the force of the
+// implicit (backward Euler) kick of the same step: v_new = (v + dt F / m) / (1 + c dt / m).
+double implicitFactor(double dashpot, double dt, double mass);
+
+// Share of the pair's effective mass that one contact may use when particles i and j carry
+// zi and zj contacts: meff / max(zi, zj, 1). Bounds the Gershgorin sum of c dt / m over all
+// contacts of a particle, so that a particle with Z contacts stays stable.
+double contactMass(double effective_mass, int contacts_i, int contacts_j);
+
+// Effective mass of the sliding mode of a contact whose tangential force acts at the lever arm l
+// from both centres: 1/m = 1/m_i + 1/m_j + l^2/I_i + l^2/I_j (a wall has 1/m_j = l^2/I_j = 0).
+double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j, double lever_arm);
+
+// Coefficients for every pair of types 1..n (row-major, index 0 unused), recomputed only when the
+// temperature changes.
+class CoefficientTable {
+public:
+  void setMaterials(int ntypes, std::vector<Material> materials);
+  // Returns true when the coefficients were recomputed.
+  bool setTemperature(double temperature);
+  const Coefficients &at(int itype, int jtype) const { return coefficients_[itype * stride_ + jtype]; }
+  const Material &material(int itype, int jtype) const { return materials_[itype * stride_ + jtype]; }
+  double temperature() const { return temperature_; }
+
+private:
+  int stride_ = 0;
+  double temperature_ = 0.0;
+  std::vector<Material> materials_;
+  std::vector<Coefficients> coefficients_;
+};
+
+// The exact quasi-static (massless) two-sphere solution: N = 0 gives
+//   dh/dt = F_s / c_n = 8 Delta_b gamma_s (A R* + B a) / a^4,  A = 4 (1 - cos(psi/2)), B = sin(psi/2),
+// which is separable in x = a / R*:  dt / tau = x^5 / (A + B x) dx,  tau = R*^4 / (8 Delta_b gamma_s).
+namespace exact {
+// tau = R*^4 / (8 Delta_b gamma_s) [s].
+double timeUnit(double equivalent_radius, double diffusion_parameter, double surface_energy);
+// (t(x) - t(x0)) / tau = integral from x0 to x of s^5 / (A + B s) ds, for 0 <= x0 <= x <= sin(psi/2).
+double reducedTime(double x0, double x, double dihedral_angle);
+// Inverse of reducedTime: the neck ratio x = a / R* reached after the reduced time t / tau from x0.
+double neckRatio(double x0, double reduced_time, double dihedral_angle);
+// Total overlap h(t) of two spheres starting from h0 at t = 0 (h = x^2 R* / 2).
+double overlap(double h0, double t, double equivalent_radius, double diffusion_parameter,
+               double surface_energy, double dihedral_angle);
+} // namespace exact
+
+} // namespace sintering
+
+#endif

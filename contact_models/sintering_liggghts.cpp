@@ -1,0 +1,186 @@
+#include "sintering_liggghts.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "input.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+#include "variable.h"
+
+using namespace LAMMPS_NS;
+
+namespace sintering {
+namespace liggghts {
+
+namespace {
+constexpr double kDegree = kPi / 180.0;
+
+std::string missingMessage(const ParameterSpec &spec, const char *caller) {
+  std::ostringstream out;
+  out << caller << ": missing property " << spec.name << " (" << spec.meaning << ", " << describeRange(spec)
+      << "); define it with 'fix ID all property/global " << spec.name
+      << (spec.shape == Shape::Scalar ? " scalar VALUE'" : " peratomtypepair NTYPES V11 V12 ... VNN'");
+  if (spec.name == kTemperature.name)
+    out << " or as an equal-style variable '" << kTemperatureVariable << "' for a heating schedule";
+  return out.str();
+}
+} // namespace
+
+FixPropertyGlobal *Parameters::findScalar(const ParameterSpec &spec, const char *caller) {
+  return static_cast<FixPropertyGlobal *>(
+      modify->find_fix_property(spec.name, "property/global", "scalar", 0, 0, caller, false));
+}
+
+double Parameters::readPairValue(const ParameterSpec &spec, int itype, int jtype, const char *caller) {
+  const int ntypes = atom->ntypes;
+  auto *fix = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+      spec.name, "property/global", "peratomtypepair", ntypes, ntypes, caller, false));
+  if (!fix)
+    error->all(FLERR, missingMessage(spec, caller).c_str());
+  const double value = fix->compute_array(itype - 1, jtype - 1);
+  const std::string problem = checkValue(spec, value);
+  if (!problem.empty()) {
+    std::ostringstream out;
+    out << caller << ": " << problem << " for atom types " << itype << " " << jtype;
+    error->all(FLERR, out.str().c_str());
+  }
+  return value;
+}
+
+void Parameters::connect(const char *caller, bool tangential) {
+  const int ntypes = atom->ntypes;
+  std::vector<Material> materials((ntypes + 1) * (ntypes + 1), Material{});
+  for (int i = 1; i <= ntypes; ++i) {
+    for (int j = 1; j <= ntypes; ++j) {
+      Material &m = materials[i * (ntypes + 1) + j];
+      m.boundaryDiffusivity = readPairValue(kBoundaryDiffusivity, i, j, caller);
+      m.activationEnergy = readPairValue(kActivationEnergy, i, j, caller);
+      m.atomicVolume = readPairValue(kAtomicVolume, i, j, caller);
+      m.surfaceEnergy = readPairValue(kSurfaceEnergy, i, j, caller);
+      m.dihedralAngle = readPairValue(kDihedralAngle, i, j, caller) * kDegree;
+      m.tangentialViscosity = tangential ? readPairValue(kTangentialViscosity, i, j, caller) : 0.0;
+    }
+  }
+  table_.setMaterials(ntypes, std::move(materials));
+
+  FixPropertyGlobal *temperature = findScalar(kTemperature, caller);
+  temperature_variable_ = input->variable->find(const_cast<char *>(kTemperatureVariable));
+  if (temperature && temperature_variable_ >= 0) {
+    std::ostringstream out;
+    out << caller << ": the temperature is given twice, as fix property/global " << kTemperature.name
+        << " and as variable " << kTemperatureVariable << "; keep one";
+    error->all(FLERR, out.str().c_str());
+  }
+  if (temperature_variable_ >= 0 && !input->variable->equalstyle(temperature_variable_)) {
+    std::ostringstream out;
+    out << caller << ": variable " << kTemperatureVariable << " must be equal-style (temperature in K)";
+    error->all(FLERR, out.str().c_str());
+  }
+  if (!temperature && temperature_variable_ < 0)
+    error->all(FLERR, missingMessage(kTemperature, caller).c_str());
+  if (temperature) {
+    constant_temperature_ = temperature->compute_scalar();
+    const std::string problem = checkValue(kTemperature, constant_temperature_);
+    if (!problem.empty())
+      error->all(FLERR, (std::string(caller) + ": " + problem).c_str());
+  }
+
+  FixPropertyGlobal *scaling = findScalar(kMassScaling, caller);
+  mass_scaling_ = scaling ? scaling->compute_scalar() : 1.0;
+  const std::string problem = checkValue(kMassScaling, mass_scaling_);
+  if (!problem.empty())
+    error->all(FLERR, (std::string(caller) + ": " + problem).c_str());
+
+  update_step_ = -1;
+}
+
+std::int64_t Parameters::currentStep() const { return static_cast<std::int64_t>(update->ntimestep); }
+
+void Parameters::refresh() {
+  update_step_ = currentStep();
+  double temperature = constant_temperature_;
+  if (temperature_variable_ >= 0) {
+    temperature = input->variable->compute_equal(temperature_variable_);
+    const std::string problem = checkValue(kTemperature, temperature);
+    if (!problem.empty()) {
+      std::ostringstream out;
+      out << "sintering: variable " << kTemperatureVariable << " at step " << update_step_ << ": " << problem;
+      error->one(FLERR, out.str().c_str());
+    }
+  }
+  table_.setTemperature(temperature);
+}
+
+void ContactCounts::connect() {
+  fix_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(kContactCountName, "property/atom", "scalar", 0, 0, "sintering", false));
+  if (fix_)
+    return;
+  const char *args[] = {
+      kContactCountName, "all", "property/atom", kContactCountName, "scalar", "no", "yes", "yes", "0"};
+  modify->add_fix(9, const_cast<char **>(args));
+  fix_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(kContactCountName, "property/atom", "scalar", 0, 0, "sintering"));
+}
+
+void ContactCounts::count() {
+  double *counts = fix_->vector_atom;
+  const int nall = atom->nlocal + atom->nghost;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nall; ++i)
+    counts[i] = 0.0;
+
+  const NeighList *list = force->pair->list;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const bool newton = force->newton_pair;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *neighbours = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = neighbours[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= radsum * radsum)
+        continue;
+      counts[i] += 1.0;
+      if (newton || j < nlocal)
+        counts[j] += 1.0;
+    }
+  }
+  if (newton)
+    fix_->do_reverse_comm();
+  fix_->do_forward_comm();
+}
+
+int ContactCounts::at(int atom_index) const {
+  return fix_ ? static_cast<int>(fix_->vector_atom[atom_index]) : 0;
+}
+
+void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall, double dashpot,
+                           double dt, double mass, double mass_scaling, double neck_ratio) {
+  const double ratio = stabilityNumber(dashpot, dt, mass);
+  std::ostringstream out;
+  out << "sintering: explicit " << which << " dashpot unstable at the contact of atom " << atom_i << " with "
+      << (wall ? "a wall" : "atom ") << (wall ? "" : std::to_string(atom_j)) << ": c dt / m = " << ratio
+      << " > " << kExplicitStabilityLimit << " (c = " << dashpot << " N s/m, m = " << mass
+      << " kg, dt = " << dt << " s, a/R* = " << neck_ratio << ", massScaling = " << mass_scaling
+      << "). Stable here: massScaling >= " << mass_scaling * ratio / kExplicitStabilityLimit
+      << " (the densities scaled accordingly) or timestep <= " << kExplicitStabilityLimit * mass / dashpot
+      << " s; the neck keeps growing, so allow a margin, or use 'implicitDashpot on'";
+  lmp->error->one(FLERR, out.str().c_str());
+}
+
+} // namespace liggghts
+} // namespace sintering

@@ -1,0 +1,85 @@
+// What the LIGGGHTS adapters of the sintering law share: the model IDs, the parameters read from
+// `fix property/global` (validated, with the derived coefficients of sintering_law.h refreshed once
+// per step when the temperature changes) and the per-atom contact counts used to share a
+// particle's mass among its contacts.
+#ifndef SINTERING_LIGGGHTS_H
+#define SINTERING_LIGGGHTS_H
+
+#include <cstdint>
+#include <string>
+
+#include "pointers.h"
+#include "sintering_law.h"
+#include "sintering_parameters.h"
+
+namespace LAMMPS_NS {
+class FixPropertyAtom;
+class FixPropertyGlobal;
+} // namespace LAMMPS_NS
+
+namespace LIGGGHTS {
+namespace ContactModels {
+// 6-bit IDs not used by the Debian build (normal {0-4,8-12}, tangential {0,1,2,4}).
+enum SinteringModelId { NORMAL_SINTERING = 40, TANGENTIAL_SINTERING = 40 };
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+namespace sintering {
+namespace liggghts {
+
+// Name of the equal-style variable that, when defined, gives the temperature in K at every step.
+inline constexpr const char *kTemperatureVariable = "sinteringTemperature";
+// Name of the per-atom contact count the pair model maintains.
+inline constexpr const char *kContactCountName = "sinterContacts";
+
+class Parameters : protected LAMMPS_NS::Pointers {
+public:
+  explicit Parameters(LAMMPS_NS::LAMMPS *lmp) : Pointers(lmp) {}
+
+  // Reads and validates every property (the tangential viscosity only when `tangential`),
+  // stopping with an error that names a missing or invalid property and its accepted range.
+  void connect(const char *caller, bool tangential);
+
+  // Coefficients of the type pair at the current step's temperature.
+  const Coefficients &at(int itype, int jtype) {
+    if (update_step_ != currentStep())
+      refresh();
+    return table_.at(itype, jtype);
+  }
+  double massScaling() const { return mass_scaling_; }
+
+private:
+  std::int64_t currentStep() const;
+  void refresh();
+  double readPairValue(const ParameterSpec &spec, int itype, int jtype, const char *caller);
+  LAMMPS_NS::FixPropertyGlobal *findScalar(const ParameterSpec &spec, const char *caller);
+
+  CoefficientTable table_;
+  double constant_temperature_ = 0.0;
+  int temperature_variable_ = -1;
+  double mass_scaling_ = 1.0;
+  std::int64_t update_step_ = -1;
+};
+
+// Number of sintering contacts of every local and ghost atom, counted by the pair model at the
+// start of each force pass and stored in a `fix property/atom` communicated to ghosts.
+class ContactCounts : protected LAMMPS_NS::Pointers {
+public:
+  explicit ContactCounts(LAMMPS_NS::LAMMPS *lmp) : Pointers(lmp) {}
+  void connect();
+  void count(); // pair model only: loops over the pair's neighbour list, then communicates
+  int at(int atom) const;
+
+private:
+  LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;
+};
+
+// Stops the run when the explicit dashpot of a contact is beyond c dt / m = 2, with the values and
+// the smallest stable mass scaling and largest time step.
+void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall,
+                           double dashpot, double dt, double mass, double mass_scaling, double neck_ratio);
+
+} // namespace liggghts
+} // namespace sintering
+
+#endif

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+add_executable(test_sintering_law test_sintering_law.cpp)
+target_link_libraries(test_sintering_law PRIVATE sintering_law GTest::gtest_main)
+target_compile_options(test_sintering_law PRIVATE ${SINTER_WARNINGS})
+include(GoogleTest)
+gtest_discover_tests(test_sintering_law PROPERTIES LABELS law)
