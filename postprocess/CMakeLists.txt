@@ -1,0 +1,44 @@
+# sinter-post: agglomeration measures of LIGGGHTS dumps (docs/sinter-post.md).
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOLegacy IOXML)
+find_package(Qhull REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Fuzzing the dump reader (libFuzzer) needs clang, e.g.
+#   cmake -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DSINTER_FUZZ=ON
+# and instruments everything here with ASan and UBSan. The entry point is replayed over
+# tests/postprocess/fuzz_corpus by a ctest in every build.
+option(SINTER_FUZZ "Build the libFuzzer target sinter-post-fuzz (clang only)" OFF)
+if(SINTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SINTER_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The analysis core: plain C++ (frames as arrays, readers, measures), no VTK types in its interface.
+add_library(sinter_post_core STATIC
+  analysis.cpp dump_text.cpp dump_vtk.cpp format.cpp frame.cpp line_reader.cpp neighbours.cpp
+  parse_number.cpp series.cpp volume.cpp vtk_output.cpp)
+target_include_directories(sinter_post_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sinter_post_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_compile_options(sinter_post_core PRIVATE ${SINTER_WARNINGS})
+target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB Threads::Threads)
+
+add_executable(sinter-post main.cpp)
+target_include_directories(sinter-post SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+target_compile_options(sinter-post PRIVATE ${SINTER_WARNINGS})
+target_link_libraries(sinter-post PRIVATE sinter_post_core)
+
+add_library(sinter_post_fuzz_entry OBJECT fuzz_reader.cpp)
+target_compile_options(sinter_post_fuzz_entry PRIVATE ${SINTER_WARNINGS})
+target_link_libraries(sinter_post_fuzz_entry PUBLIC sinter_post_core)
+if(SINTER_FUZZ)
+  add_executable(sinter-post-fuzz $<TARGET_OBJECTS:sinter_post_fuzz_entry>)
+  target_link_options(sinter-post-fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(sinter-post-fuzz PRIVATE sinter_post_core)
+endif()

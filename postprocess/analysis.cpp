@@ -1,0 +1,284 @@
+#include "analysis.h"
+
+#include "volume.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace sinter {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDegree = 180 / 3.14159265358979323846;
+// Displacements and distances to the centre below this fraction of the mean radius count as zero.
+constexpr double kNegligible = 1e-6;
+
+class Stopwatch {
+public:
+  explicit Stopwatch(double &total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(const Stopwatch &) = delete;
+  Stopwatch &operator=(const Stopwatch &) = delete;
+
+private:
+  double &total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+const Box *periodic_box(const Frame &frame) {
+  return frame.box && frame.box->any_periodic() ? &*frame.box : nullptr;
+}
+
+std::string where(const Frame &frame) { return frame.source + ": step " + std::to_string(frame.step); }
+
+std::string list_ids(const std::vector<std::int64_t> &ids) {
+  constexpr std::size_t kShown = 10;
+  std::string text;
+  for (std::size_t k = 0; k < std::min(ids.size(), kShown); ++k)
+    text += (k ? " " : "") + std::to_string(ids[k]);
+  if (ids.size() > kShown)
+    text += " ...";
+  return text;
+}
+
+double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+} // namespace
+
+Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
+    : options_(options), reference_(first) {
+  const std::size_t n = first.size();
+  if (n == 0)
+    throw InputError(where(first) + ": the first frame has no particles");
+  index_of_id_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!index_of_id_.emplace(first.id[i], static_cast<std::uint32_t>(i)).second)
+      throw InputError(where(first) + ": duplicate id " + std::to_string(first.id[i]));
+  mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
+  centre_[0] = std::accumulate(first.x.begin(), first.x.end(), 0.0) / static_cast<double>(n);
+  centre_[1] = std::accumulate(first.y.begin(), first.y.end(), 0.0) / static_cast<double>(n);
+  centre_[2] = std::accumulate(first.z.begin(), first.z.end(), 0.0) / static_cast<double>(n);
+
+  const Points points{first.x.data(), first.y.data(), first.z.data(), n};
+  const Box *box = periodic_box(first);
+  pairs_ = find_pairs(points, box, options.cutoff_factor * mean_radius_, options.threads);
+  const double scale = options.raw_variance ? 1 : 1 / mean_radius_;
+  double sum = 0;
+  for (const Pair &p : pairs_) {
+    double d[3];
+    separation(box, first.x.data(), first.y.data(), first.z.data(), p.i, p.j, d);
+    sum += norm(d) * scale;
+  }
+  mean_distance0_ = pairs_.empty() ? 0 : sum / static_cast<double>(pairs_.size());
+  volume0_ = volume(first, points);
+}
+
+void Analysis::separation(const Box *box, const double *x, const double *y, const double *z, std::uint32_t i,
+                          std::uint32_t j, double d[3]) const {
+  d[0] = x[j] - x[i];
+  d[1] = y[j] - y[i];
+  d[2] = z[j] - z[i];
+  if (box != nullptr)
+    box->minimum_image(d[0], d[1], d[2]);
+}
+
+double Analysis::volume(const Frame &frame, const Points &points) const {
+  switch (options_.volume) {
+  case VolumeMethod::Gyration:
+    return std::sqrt(std::max(0.0, gyration_determinant(points)));
+  case VolumeMethod::Hull:
+    return hull_volume(points);
+  case VolumeMethod::Box:
+    if (!frame.box)
+      throw InputError(where(frame) + ": --volume box needs the box bounds, which this frame lacks");
+    return frame.box->volume();
+  }
+  return kNaN;
+}
+
+void Analysis::gather(const Frame &frame) {
+  const std::size_t nref = reference_.size();
+  gathered_.clear();
+  if (frame.id == reference_.id) {
+    slot_.resize(nref);
+    std::iota(slot_.begin(), slot_.end(), 0u);
+    gathered_.assign(slot_.begin(), slot_.end());
+    gx_ = frame.x;
+    gy_ = frame.y;
+    gz_ = frame.z;
+    gr_ = frame.radius;
+    return;
+  }
+  slot_.assign(nref, kAbsent);
+  std::vector<std::int64_t> unknown;
+  for (std::size_t k = 0; k < frame.size(); ++k) {
+    const auto found = index_of_id_.find(frame.id[k]);
+    if (found == index_of_id_.end()) {
+      unknown.push_back(frame.id[k]);
+      continue;
+    }
+    if (slot_[found->second] != kAbsent)
+      throw InputError(where(frame) + ": duplicate id " + std::to_string(frame.id[k]));
+    slot_[found->second] = static_cast<std::uint32_t>(k);
+  }
+  std::vector<std::int64_t> missing;
+  gx_.clear();
+  gy_.clear();
+  gz_.clear();
+  gr_.clear();
+  for (std::size_t r = 0; r < nref; ++r) {
+    const std::uint32_t k = slot_[r];
+    if (k == kAbsent) {
+      missing.push_back(reference_.id[r]);
+      continue;
+    }
+    slot_[r] = static_cast<std::uint32_t>(gathered_.size());
+    gathered_.push_back(static_cast<std::uint32_t>(r));
+    gx_.push_back(frame.x[k]);
+    gy_.push_back(frame.y[k]);
+    gz_.push_back(frame.z[k]);
+    gr_.push_back(frame.radius[k]);
+  }
+  if (options_.intersect)
+    return;
+  if (!missing.empty())
+    throw InputError(where(frame) + ": " + std::to_string(missing.size()) +
+                     " ids of the first frame are missing: " + list_ids(missing) +
+                     " (--intersect drops them)");
+  if (!unknown.empty())
+    throw InputError(where(frame) + ": " + std::to_string(unknown.size()) +
+                     " ids are not in the first frame: " + list_ids(unknown) + " (--intersect drops them)");
+}
+
+FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepTimes &times) {
+  {
+    Stopwatch watch(times.ids);
+    gather(frame);
+  }
+  const std::size_t n = gathered_.size();
+  FrameMetrics m;
+  m.step = frame.step;
+  m.n = n;
+  const Points points{gx_.data(), gy_.data(), gz_.data(), n};
+  const Box *box = periodic_box(frame);
+  const Frame &ref = reference_;
+  if (fields != nullptr) {
+    fields->distance_change.assign(n, 0);
+    fields->coordination.assign(n, 0);
+  }
+
+  {
+    Stopwatch watch(times.volume);
+    const double v = volume(frame, points);
+    m.densification = v > 0 && volume0_ > 0 ? volume0_ / v - 1 : kNaN;
+  }
+
+  {
+    // Sect. 3.2: population variance of the distances of the pairs fixed in the first frame.
+    Stopwatch watch(times.variance);
+    const double scale = options_.raw_variance ? 1 : 1 / mean_radius_;
+    const Box *ref_box = periodic_box(ref);
+    std::vector<int> pair_count(fields != nullptr ? n : 0, 0);
+    double s1 = 0, s2 = 0; // sums of (d - shift) and its square, shift = first frame's mean
+    std::size_t count = 0;
+    for (const Pair &p : pairs_) {
+      const std::uint32_t i = slot_[p.i], j = slot_[p.j];
+      if (i == kAbsent || j == kAbsent)
+        continue;
+      double d[3];
+      separation(box, gx_.data(), gy_.data(), gz_.data(), i, j, d);
+      const double distance = norm(d);
+      const double u = distance * scale - mean_distance0_;
+      s1 += u;
+      s2 += u * u;
+      ++count;
+      if (fields != nullptr) {
+        double d0[3];
+        separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), p.i, p.j, d0);
+        const double change = distance - norm(d0);
+        fields->distance_change[i] += change;
+        fields->distance_change[j] += change;
+        ++pair_count[i];
+        ++pair_count[j];
+      }
+    }
+    const double c = static_cast<double>(count);
+    m.variance = count > 0 ? std::max(0.0, (s2 - s1 * s1 / c) / c) : kNaN;
+    for (std::size_t k = 0; k < pair_count.size(); ++k)
+      fields->distance_change[k] = pair_count[k] > 0 ? fields->distance_change[k] / pair_count[k] : kNaN;
+  }
+
+  {
+    // Sect. 3.1: angle between the displacement and the vector from the initial position to the centre.
+    Stopwatch watch(times.theta);
+    const Box *wrapped = frame.unwrapped ? nullptr : box;
+    const double negligible = kNegligible * mean_radius_;
+    if (fields != nullptr) {
+      fields->displacement.resize(3 * n);
+      fields->theta_deg.assign(n, kNaN);
+    }
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t r = gathered_[k];
+      double d[3] = {gx_[k] - ref.x[r], gy_[k] - ref.y[r], gz_[k] - ref.z[r]};
+      if (wrapped != nullptr)
+        wrapped->minimum_image(d[0], d[1], d[2]);
+      const double v[3] = {centre_[0] - ref.x[r], centre_[1] - ref.y[r], centre_[2] - ref.z[r]};
+      if (fields != nullptr)
+        std::copy(d, d + 3, &fields->displacement[3 * k]);
+      if (!(norm(d) > negligible && norm(v) > negligible))
+        continue;
+      const double cross[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2],
+                               d[0] * v[1] - d[1] * v[0]};
+      const double theta = std::atan2(norm(cross), d[0] * v[0] + d[1] * v[1] + d[2] * v[2]) * kDegree;
+      sum += theta;
+      ++count;
+      if (fields != nullptr)
+        fields->theta_deg[k] = theta;
+    }
+    m.theta_mean_deg = count > 0 ? sum / static_cast<double>(count) : kNaN;
+  }
+
+  {
+    // Overlapping neighbours r_ij < R_i + R_j in this frame.
+    Stopwatch watch(times.coordination);
+    const double max_radius = n > 0 ? *std::max_element(gr_.begin(), gr_.end()) : 0;
+    std::size_t contacts = 0;
+    for (const Pair &p : find_pairs(points, box, 2 * max_radius, options_.threads)) {
+      double d[3];
+      separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);
+      const double reach = gr_[p.i] + gr_[p.j];
+      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach) {
+        ++contacts;
+        if (fields != nullptr) {
+          ++fields->coordination[p.i];
+          ++fields->coordination[p.j];
+        }
+      }
+    }
+    m.coordination_mean = n > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(n) : kNaN;
+  }
+
+  if (fields != nullptr) {
+    Stopwatch watch(times.fields);
+    fields->id.resize(n);
+    fields->type.resize(ref.type.empty() ? 0 : n);
+    for (std::size_t k = 0; k < n; ++k) {
+      fields->id[k] = ref.id[gathered_[k]];
+      if (!ref.type.empty())
+        fields->type[k] = ref.type[gathered_[k]];
+    }
+    fields->x = gx_;
+    fields->y = gy_;
+    fields->z = gz_;
+    fields->radius = gr_;
+  }
+  return m;
+}
+
+} // namespace sinter

@@ -1,0 +1,89 @@
+// The agglomeration measures of Wang & Chen (2012), Sect. 3, for a series of frames.
+#pragma once
+
+#include "frame.h"
+#include "neighbours.h"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace sinter {
+
+// How the compact's volume V in D/D0 = V0/V is measured.
+enum class VolumeMethod {
+  Gyration, // V ~ sqrt(det G) of the centres' gyration tensor (free compact)
+  Hull,     // convex hull of the centres (free compact)
+  Box       // simulation box (periodic compact)
+};
+
+struct AnalysisOptions {
+  double cutoff_factor = 3; // neighbour cutoff r_c in units of the first frame's mean radius (paper: 3)
+  VolumeMethod volume = VolumeMethod::Gyration;
+  bool raw_variance = false; // variance of distances in dump length units instead of mean radii
+  bool intersect = false;    // drop ids missing from a frame (or new in it) instead of failing
+  bool particle_fields = false;
+  unsigned threads = 1;
+};
+
+// One CSV row. NaN marks an undefined value.
+struct FrameMetrics {
+  std::int64_t step = 0;
+  std::size_t n = 0; // particles analysed: present in the first frame and in this one
+  double densification = 0;
+  double variance = 0;
+  double theta_mean_deg = 0;
+  double coordination_mean = 0;
+};
+
+// Per-particle values of the analysed particles of one frame.
+struct ParticleFields {
+  std::vector<std::int64_t> id;
+  std::vector<int> type; // empty without a type column
+  std::vector<double> x, y, z, radius;
+  std::vector<int> coordination;
+  std::vector<double> displacement;    // 3 per particle, since the first frame
+  std::vector<double> theta_deg;       // NaN where the angle is undefined
+  std::vector<double> distance_change; // mean (r_ij - r_ij,0) over the initial neighbours; NaN if none
+};
+
+// Seconds spent in each analysis step (accumulated).
+struct StepTimes {
+  double ids = 0, volume = 0, variance = 0, theta = 0, coordination = 0, fields = 0;
+};
+
+class Analysis {
+public:
+  // The first frame fixes the reference: ids, positions, mean radius, centre, neighbour pairs, volume.
+  Analysis(const Frame &first, const AnalysisOptions &options);
+
+  FrameMetrics analyse(const Frame &frame, ParticleFields *fields, StepTimes &times);
+
+  double mean_radius() const { return mean_radius_; }
+  const std::vector<Pair> &pairs() const { return pairs_; }
+
+private:
+  static constexpr std::uint32_t kAbsent = UINT32_MAX;
+
+  void gather(const Frame &frame);
+  double volume(const Frame &frame, const Points &points) const;
+  // Separation r_j - r_i of the current frame, minimum image in periodic boxes.
+  void separation(const Box *box, const double *x, const double *y, const double *z, std::uint32_t i,
+                  std::uint32_t j, double d[3]) const;
+
+  AnalysisOptions options_;
+  Frame reference_;
+  std::unordered_map<std::int64_t, std::uint32_t> index_of_id_;
+  double mean_radius_ = 0;
+  double centre_[3] = {0, 0, 0};
+  std::vector<Pair> pairs_;   // reference indices, r_ij < r_c in the first frame
+  double mean_distance0_ = 0; // mean pair distance of the first frame (in variance units)
+  double volume0_ = 0;
+
+  // The current frame restricted to reference particles, in reference order.
+  std::vector<std::uint32_t> slot_;     // reference index -> gathered index or kAbsent
+  std::vector<std::uint32_t> gathered_; // gathered index -> reference index
+  std::vector<double> gx_, gy_, gz_, gr_;
+};
+
+} // namespace sinter

@@ -1,0 +1,24 @@
+// Reader for LIGGGHTS/LAMMPS `dump custom` text files (plain or gzip), one or many frames per file.
+#pragma once
+
+#include "frame.h"
+#include "line_reader.h"
+
+namespace sinter {
+
+// Columns are mapped by the names in the `ITEM: ATOMS` header: id; xu yu zu, or x y z (unwrapped with
+// ix iy iz when present); radius or diameter; optional type. Other columns and unknown ITEM: sections
+// are skipped. Any malformed or truncated input throws InputError naming file, line and text.
+class TextDumpReader {
+public:
+  TextDumpReader(std::unique_ptr<ByteSource> source, std::string name);
+  explicit TextDumpReader(const std::string &path);
+
+  // Reads the next frame into `frame` (reusing its storage); false at the end of the input.
+  bool next(Frame &frame);
+
+private:
+  LineReader lines_;
+};
+
+} // namespace sinter

@@ -1,0 +1,129 @@
+#include "dump_vtk.h"
+
+#include "parse_number.h"
+
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkGenericDataObjectReader.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkXMLGenericDataObjectReader.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace sinter {
+
+namespace {
+
+std::string extension(const std::string &path) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+}
+
+// Collects the first error a VTK reader reports (instead of VTK printing it).
+class ErrorCatcher : public vtkCommand {
+public:
+  static ErrorCatcher *New() { return new ErrorCatcher; }
+  void Execute(vtkObject *, unsigned long, void *data) override {
+    if (message.empty())
+      message = data != nullptr ? static_cast<const char *>(data) : "unknown VTK error";
+  }
+  std::string message;
+};
+
+std::int64_t step_from_name(const std::string &path) {
+  const auto slash = path.find_last_of('/');
+  const std::string name = path.substr(slash == std::string::npos ? 0 : slash + 1);
+  const auto last = name.find_last_of("0123456789");
+  if (last == std::string::npos)
+    throw InputError(path + ": no step number in the file name (LIGGGHTS writes it for '*')");
+  auto first = last;
+  while (first > 0 && std::isdigit(static_cast<unsigned char>(name[first - 1])))
+    --first;
+  std::int64_t step = 0;
+  if (!parse_integer(std::string_view(name).substr(first, last + 1 - first), step))
+    throw InputError(path + ": step number in the file name is out of range");
+  return step;
+}
+
+vtkDataArray *scalar_array(vtkPointSet *data, const char *name, const std::string &path) {
+  vtkDataArray *array = data->GetPointData()->GetArray(name);
+  if (array == nullptr)
+    return nullptr;
+  if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != data->GetNumberOfPoints())
+    throw InputError(path + ": point array '" + name + "' must have one value per point");
+  return array;
+}
+
+} // namespace
+
+bool is_vtk_file(const std::string &path) {
+  const std::string e = extension(path);
+  return e == ".vtk" || e == ".vtp" || e == ".vtu";
+}
+
+void read_vtk_frame(const std::string &path, Frame &frame) {
+  if (!std::ifstream(path))
+    throw InputError(path + ": cannot open");
+  vtkNew<ErrorCatcher> errors;
+  vtkSmartPointer<vtkDataObject> output;
+  if (extension(path) == ".vtk") {
+    vtkNew<vtkGenericDataObjectReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    output = reader->GetOutput();
+  } else {
+    vtkNew<vtkXMLGenericDataObjectReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    output = reader->GetOutput();
+  }
+  if (!errors->message.empty())
+    throw InputError(path + ": " + errors->message);
+  vtkPointSet *data = vtkPointSet::SafeDownCast(output);
+  if (data == nullptr)
+    throw InputError(path + ": not a VTK point data set (" +
+                     (output ? std::string(output->GetClassName()) : std::string("unreadable")) +
+                     "); LIGGGHTS bounding-box files are not frames");
+  vtkDataArray *ids = scalar_array(data, "id", path);
+  vtkDataArray *radius = scalar_array(data, "radius", path);
+  vtkDataArray *diameter = radius ? nullptr : scalar_array(data, "diameter", path);
+  vtkDataArray *type = scalar_array(data, "type", path);
+  if (ids == nullptr)
+    throw InputError(path + ": no point array 'id'");
+  if (radius == nullptr && diameter == nullptr)
+    throw InputError(path + ": no point array 'radius' or 'diameter'");
+
+  const auto n = static_cast<std::size_t>(data->GetNumberOfPoints());
+  frame.source = path;
+  frame.step = step_from_name(path);
+  frame.box.reset();
+  frame.unwrapped = true;
+  frame.resize(n);
+  frame.type.resize(type ? n : 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<vtkIdType>(i);
+    double r[3];
+    data->GetPoint(k, r);
+    frame.x[i] = r[0];
+    frame.y[i] = r[1];
+    frame.z[i] = r[2];
+    const double id = ids->GetTuple1(k);
+    const double t = type ? type->GetTuple1(k) : 0;
+    frame.radius[i] = radius ? radius->GetTuple1(k) : 0.5 * diameter->GetTuple1(k);
+    const auto integral = [](double v, double limit) { return std::abs(v) < limit && v == std::floor(v); };
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]) && integral(id, 9e18) &&
+          integral(t, 2e9) && frame.radius[i] > 0 && std::isfinite(frame.radius[i])))
+      throw InputError(path + ": point " + std::to_string(i) + ": bad position, id, type or radius");
+    frame.id[i] = static_cast<std::int64_t>(id);
+    if (type)
+      frame.type[i] = static_cast<int>(t);
+  }
+}
+
+} // namespace sinter

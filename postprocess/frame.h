@@ -1,0 +1,51 @@
+// One frame of a particle dump, as plain arrays (no framework types).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sinter {
+
+// A malformed input: the message already reads "FILE:LINE: what is wrong: 'offending text'".
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The simulation box of a LAMMPS/LIGGGHTS dump. Edge vectors a = (lx,0,0), b = (xy,ly,0), c = (xz,yz,lz).
+struct Box {
+  std::array<double, 3> lo{};
+  std::array<double, 3> hi{};
+  double xy = 0, xz = 0, yz = 0;
+  std::array<bool, 3> periodic{};
+
+  double length(int d) const { return hi[d] - lo[d]; }
+  double volume() const { return length(0) * length(1) * length(2); }
+  bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
+  bool all_periodic() const { return periodic[0] && periodic[1] && periodic[2]; }
+  // Distance between opposite faces normal to direction d (equals length(d) for an orthogonal box).
+  double width(int d) const;
+  // Applies the minimum-image convention along the periodic directions to a separation vector.
+  void minimum_image(double &dx, double &dy, double &dz) const;
+};
+
+struct Frame {
+  std::string source; // file the frame came from
+  std::int64_t step = 0;
+  std::optional<Box> box;
+  std::vector<std::int64_t> id;
+  std::vector<double> x, y, z; // unwrapped when `unwrapped` is true
+  std::vector<double> radius;
+  std::vector<int> type; // empty when the dump has no type column
+  // False when the box is periodic but the dump has neither xu/yu/zu nor ix/iy/iz along some periodic
+  // direction: displacements then use the minimum image.
+  bool unwrapped = true;
+
+  std::size_t size() const { return id.size(); }
+  void resize(std::size_t n);
+};
+
+} // namespace sinter

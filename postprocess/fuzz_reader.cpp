@@ -1,0 +1,31 @@
+// libFuzzer entry point: the dump text reader and the analysis must reject any input cleanly
+// (InputError) and never crash. Replayed over tests/postprocess/fuzz_corpus by ctest in every build.
+#include "analysis.h"
+#include "dump_text.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+  constexpr std::size_t kMaxAnalysed = 2000; // keeps pathological all-pairs inputs fast
+  try {
+    sinter::TextDumpReader reader(
+        sinter::memory_source(std::string_view(reinterpret_cast<const char *>(data), size)), "fuzz");
+    sinter::Frame frame;
+    std::optional<sinter::Analysis> analysis;
+    sinter::StepTimes times;
+    sinter::ParticleFields fields;
+    sinter::AnalysisOptions options;
+    options.intersect = size % 2 == 0;
+    while (reader.next(frame)) {
+      if (frame.size() > kMaxAnalysed)
+        continue;
+      if (!analysis)
+        analysis.emplace(frame, options);
+      analysis->analyse(frame, &fields, times);
+    }
+  } catch (const sinter::InputError &) {
+  }
+  return 0;
+}

@@ -1,0 +1,205 @@
+// sinter-post: agglomeration measures (Wang & Chen 2012, Sect. 3) of a series of LIGGGHTS dumps.
+#include "analysis.h"
+#include "format.h"
+#include "series.h"
+#include "vtk_output.h"
+
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <thread>
+
+namespace {
+
+using sinter::VolumeMethod;
+using Clock = std::chrono::steady_clock;
+
+const char *const kDescription = R"(Agglomeration measures of a sintering DEM run (Wang & Chen 2012, Sect. 3).
+
+DUMP files: LIGGGHTS `dump custom` text (one or many frames per file, gzip too) or `dump custom/vtk`
+files (.vtk, .vtp, .vtu; the step is taken from the file name), given in step order. Columns by name:
+id; xu yu zu, or x y z (unwrapped with ix iy iz); radius or diameter; type (optional).
+
+The first frame is the reference. CSV columns (one row per frame):
+  step,time,n,densification,variance,theta_mean_deg,coordination_mean
+  time               step * --dt (empty without --dt)
+  n                  particles analysed (present in the first frame and in this one)
+  densification      (D - D0)/D0 = V0/V - 1; V from --volume:
+                       gyration  V ~ sqrt(det G), G the gyration tensor of the centres (free compact)
+                       hull      volume of the convex hull of the centres (free compact)
+                       box       volume of the simulation box (periodic compact)
+                     default: box if the first frame's box is periodic along x, y and z, else gyration
+  variance           population variance of the distances of the neighbour pairs fixed in the first
+                     frame (r_ij < cutoff * mean radius), in units of the first frame's mean radius
+                     (dump length units with --raw-variance)
+  theta_mean_deg     mean angle between each displacement since the first frame and the vector from the
+                     initial position to the initial centroid; over particles that moved more than 1e-6
+                     mean radii and are not at the centroid (empty when none)
+  coordination_mean  mean number of overlapping neighbours, r_ij < R_i + R_j
+Undefined values are empty fields. Without --csv and --vtk the CSV goes to standard output.)";
+
+struct Timing {
+  double read = 0, reference = 0, csv = 0, vtk = 0;
+  sinter::StepTimes steps;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void print_timing(const Timing &t, std::size_t frames, std::size_t particles) {
+  const double f = static_cast<double>(std::max<std::size_t>(frames, 1));
+  const std::pair<const char *, double> rows[] = {{"read+parse", t.read},
+                                                  {"reference (first frame)", t.reference},
+                                                  {"map ids", t.steps.ids},
+                                                  {"volume", t.steps.volume},
+                                                  {"variance", t.steps.variance},
+                                                  {"theta", t.steps.theta},
+                                                  {"coordination", t.steps.coordination},
+                                                  {"particle fields", t.steps.fields},
+                                                  {"vtk output", t.vtk},
+                                                  {"csv output", t.csv}};
+  std::fprintf(stderr, "timing: %zu frames, %zu particles in the first frame; seconds per frame\n", frames,
+               particles);
+  for (const auto &[name, seconds] : rows)
+    std::fprintf(stderr, "  %-24s %10.4f\n", name, seconds / f);
+  const double analysis =
+      t.steps.ids + t.steps.volume + t.steps.variance + t.steps.theta + t.steps.coordination + t.steps.fields;
+  std::fprintf(stderr, "  %-24s %10.4f\n", "analysis (sum of steps)", analysis / f);
+}
+
+// "\r"-updated status line, at most a few times per second, only on a terminal.
+class Progress {
+public:
+  Progress() : enabled_(isatty(STDERR_FILENO) == 1) {}
+  void update(std::size_t frames, const sinter::Frame &frame) {
+    if (!enabled_ || seconds_since(last_) < 0.25)
+      return;
+    last_ = Clock::now();
+    std::fprintf(stderr, "\rsinter-post: frame %zu, step %lld, %s\033[K", frames,
+                 static_cast<long long>(frame.step), frame.source.c_str());
+  }
+  ~Progress() {
+    if (enabled_)
+      std::fprintf(stderr, "\r\033[K");
+  }
+
+private:
+  bool enabled_;
+  Clock::time_point last_ = Clock::now();
+};
+
+int run(int argc, char **argv) {
+  CLI::App app(kDescription, "sinter-post");
+  std::vector<std::string> dumps;
+  std::string csv_path, vtk_dir;
+  std::optional<double> dt;
+  std::optional<VolumeMethod> volume;
+  sinter::AnalysisOptions options;
+  bool timing = false;
+  options.threads = std::max(1u, std::thread::hardware_concurrency());
+  app.add_option("DUMP", dumps, "dump files in step order")->required()->check(CLI::ExistingFile);
+  app.add_option("--csv", csv_path, "write the per-frame CSV to FILE ('-': standard output)")
+      ->type_name("FILE");
+  app.add_option("--vtk", vtk_dir, "write DIR/sinter_STEP.vtp per frame and DIR/sinter.pvd")
+      ->type_name("DIR");
+  app.add_option("--dt", dt, "time step in seconds: time = step * dt")->check(CLI::PositiveNumber);
+  const std::map<std::string, VolumeMethod> methods{
+      {"gyration", VolumeMethod::Gyration}, {"hull", VolumeMethod::Hull}, {"box", VolumeMethod::Box}};
+  app.add_option("--volume", volume, "how V is measured: gyration, hull or box (default: see above)")
+      ->transform(CLI::CheckedTransformer(methods));
+  app.add_option("--cutoff", options.cutoff_factor, "neighbour cutoff in mean radii (default 3)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");
+  app.add_flag("--intersect", options.intersect,
+               "drop ids missing from a frame or new in it instead of stopping");
+  app.add_flag("--timing", timing, "print seconds per frame of each step to standard error");
+  app.add_option("--threads", options.threads, "threads for the neighbour search")
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  const auto start_read = Clock::now();
+  sinter::FrameSeries series(dumps);
+  sinter::Frame frame;
+  Timing t;
+  if (!series.next(frame))
+    throw sinter::InputError(dumps.front() + ": no frames");
+  t.read += seconds_since(start_read);
+
+  options.volume =
+      volume.value_or(frame.box && frame.box->all_periodic() ? VolumeMethod::Box : VolumeMethod::Gyration);
+  std::optional<sinter::VtkSeriesWriter> vtk;
+  if (!vtk_dir.empty())
+    vtk.emplace(vtk_dir);
+  options.particle_fields = vtk.has_value();
+  std::ofstream csv_file;
+  const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && !vtk);
+  if (!csv_path.empty() && !csv_to_stdout) {
+    csv_file.open(csv_path);
+    if (!csv_file)
+      throw sinter::InputError(csv_path + ": cannot write");
+  }
+  std::ostream *csv = csv_to_stdout ? &std::cout : csv_file.is_open() ? &csv_file : nullptr;
+  if (csv)
+    *csv << "step,time,n,densification,variance,theta_mean_deg,coordination_mean\n";
+
+  const auto start_reference = Clock::now();
+  sinter::Analysis analysis(frame, options);
+  t.reference = seconds_since(start_reference);
+  const std::size_t particles = frame.size();
+
+  sinter::ParticleFields fields;
+  Progress progress;
+  std::size_t frames = 0;
+  bool more = true;
+  while (more) {
+    const sinter::FrameMetrics m = analysis.analyse(frame, vtk ? &fields : nullptr, t.steps);
+    ++frames;
+    const double time = dt ? static_cast<double>(m.step) * *dt : std::numeric_limits<double>::quiet_NaN();
+    if (csv) {
+      const auto start = Clock::now();
+      *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
+           << sinter::format_number(m.densification) << ',' << sinter::format_number(m.variance) << ','
+           << sinter::format_number(m.theta_mean_deg) << ',' << sinter::format_number(m.coordination_mean)
+           << '\n';
+      t.csv += seconds_since(start);
+    }
+    if (vtk) {
+      const auto start = Clock::now();
+      vtk->write(m.step, dt ? time : static_cast<double>(m.step), fields);
+      t.vtk += seconds_since(start);
+    }
+    progress.update(frames, frame);
+    const auto start = Clock::now();
+    more = series.next(frame);
+    t.read += seconds_since(start);
+  }
+  if (vtk)
+    vtk->finish();
+  if (csv && !csv->flush())
+    throw sinter::InputError(csv_path + ": cannot write");
+  if (timing)
+    print_timing(t, frames, particles);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  try {
+    return run(argc, argv);
+  } catch (const sinter::InputError &e) {
+    std::cerr << e.what() << '\n';
+  } catch (const std::exception &e) {
+    std::cerr << "sinter-post: " << e.what() << '\n';
+  }
+  return 1;
+}

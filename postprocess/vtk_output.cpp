@@ -1,0 +1,89 @@
+#include "vtk_output.h"
+
+#include "format.h"
+#include "frame.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace sinter {
+
+namespace {
+
+template <class VtkArray, class T>
+void add_array(vtkPolyData *data, const char *name, const std::vector<T> &values, int components = 1) {
+  vtkNew<VtkArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  data->GetPointData()->AddArray(array);
+}
+
+} // namespace
+
+VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(directory)) {
+  std::error_code error;
+  std::filesystem::create_directories(directory_, error);
+  if (error)
+    throw InputError(directory_ + ": cannot create directory: " + error.message());
+}
+
+void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields &f) {
+  const auto n = static_cast<vtkIdType>(f.id.size());
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> vertices;
+  vertices->AllocateExact(n, n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    points->SetPoint(k, f.x[k], f.y[k], f.z[k]);
+    vertices->InsertNextCell(1, &k);
+  }
+  data->SetPoints(points);
+  data->SetVerts(vertices);
+  add_array<vtkTypeInt64Array>(data, "id", f.id);
+  if (!f.type.empty())
+    add_array<vtkIntArray>(data, "type", f.type);
+  add_array<vtkDoubleArray>(data, "radius", f.radius);
+  add_array<vtkIntArray>(data, "coordination", f.coordination);
+  add_array<vtkDoubleArray>(data, "displacement", f.displacement, 3);
+  add_array<vtkDoubleArray>(data, "theta_deg", f.theta_deg);
+  add_array<vtkDoubleArray>(data, "distance_change", f.distance_change);
+  data->GetPointData()->SetActiveScalars("coordination");
+
+  const std::string name = "sinter_" + std::to_string(step) + ".vtp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName((directory_ + "/" + name).c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToLZ4();
+  if (writer->Write() != 1)
+    throw InputError(directory_ + "/" + name + ": cannot write");
+  written_.emplace_back(time, name);
+}
+
+void VtkSeriesWriter::finish() const {
+  const std::string path = directory_ + "/sinter.pvd";
+  std::ofstream out(path);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (const auto &[time, name] : written_) {
+    out << "    <DataSet timestep=\"" << format_number(time) << "\" part=\"0\" file=\"" << name << "\"/>\n";
+  }
+  out << "  </Collection>\n</VTKFile>\n";
+  if (!out.flush())
+    throw InputError(path + ": cannot write");
+}
+
+} // namespace sinter
