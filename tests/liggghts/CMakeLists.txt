@@ -1,0 +1,61 @@
+# LIGGGHTS runs of the sintering models: two spheres against the exact solution, the explicit
+# stability limit, sliding decay, walls, MPI, plugin, restart and bad input.
+add_executable(two_sphere_check two_sphere_check.cpp)
+target_link_libraries(two_sphere_check PRIVATE sintering_law)
+target_compile_options(two_sphere_check PRIVATE ${SINTER_WARNINGS})
+
+set(RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_two_spheres.sh)
+set(CASES ${PROJECT_SOURCE_DIR}/cases)
+set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# name, then -var pairs of in.two_spheres (the checker takes the same values).
+function(two_sphere_test name)
+  add_test(NAME two_spheres.${name}
+           COMMAND ${RUN} $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check> ${CASES} ${WORK}/${name} ${ARGN})
+  set_tests_properties(two_spheres.${name} PROPERTIES LABELS liggghts)
+endfunction()
+
+two_sphere_test(implicit_equal_1050C radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 10 eta 0 h0 0.01 tend 3e5 integrator implicit)
+two_sphere_test(implicit_unequal_850C radius1 22e-6 radius2 40e-6 temperature 1123.15 beta 1e12 dt 20 eta 0.4 h0 0.02 tend 2e6 integrator implicit)
+two_sphere_test(implicit_paper_beta_dt radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator implicit)
+two_sphere_test(explicit_equal_950C radius1 30e-6 radius2 30e-6 temperature 1223.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 4e5 integrator explicit)
+two_sphere_test(explicit_unequal_1050C radius1 20e-6 radius2 35e-6 temperature 1323.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 2e5 integrator explicit)
+
+# Refusals: LIGGGHTS must stop with a message naming the parameter, the value and the range.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+set(TWO_SPHERES -in ${CASES}/two_spheres/in.two_spheres -log none -echo none -var cases ${CASES} -var tend 100 -var out two_spheres.csv)
+function(refusal_test name pattern)
+  add_test(NAME refuse.${name} COMMAND ${EXPECT} ${WORK}/refuse_${name} ${pattern} $<TARGET_FILE:liggghts-sinter> ${TWO_SPHERES} ${ARGN})
+  set_tests_properties(refuse.${name} PROPERTIES LABELS liggghts)
+endfunction()
+
+refusal_test(explicit_below_limit "explicit normal dashpot unstable at the contact of atom 1 with atom 2: c dt / m = [0-9.e+]+ > 2 .*Stable here: massScaling >= [0-9.e+]+ .* or timestep <= [0-9.e+-]+ s"
+             -var integrator explicit -var beta 1e14 -var dt 1 -var tend 1000)
+refusal_test(explicit_sliding "explicit tangential dashpot unstable .*massScaling = 1e\\+15"
+             -var integrator explicit -var beta 1e15 -var dt 1 -var eta 2 -var h0 0.001 -var ut0 1e-6 -var tend 10)
+refusal_test(temperature_zero "sinteringTemperature = 0 is outside the accepted range \\(0, inf\\) K" -var temperature 0)
+refusal_test(temperature_negative "sinteringTemperature = -100 is outside the accepted range \\(0, inf\\) K" -var temperature -100)
+refusal_test(temperature_infinite "sinteringTemperature = inf is not finite. it must lie in the accepted range \\(0, inf\\) K" -var temperature 1e999)
+refusal_test(dihedral_zero "dihedralAngle = 0 is outside the accepted range \\(0, 180\\) degrees" -var dihedral 0)
+refusal_test(dihedral_180 "dihedralAngle = 180 is outside the accepted range \\(0, 180\\) degrees" -var dihedral 180)
+refusal_test(dihedral_negative "dihedralAngle = -10 is outside the accepted range \\(0, 180\\) degrees" -var dihedral -10)
+refusal_test(eta_negative "tangentialViscosity = -0.5 is outside the accepted range \\[0, inf\\) 1" -var eta -0.5)
+refusal_test(eta_infinite "tangentialViscosity = inf is not finite" -var eta 1e400)
+refusal_test(integrator_unknown "integrator_leapfrog.in" -var integrator leapfrog)
+
+# Each property missing in turn (an overrides file that unfixes it), and the temperature twice.
+set(OVERRIDES ${CMAKE_CURRENT_BINARY_DIR}/overrides)
+foreach(pair "sinterDiffusivity;boundaryDiffusivity" "sinterActivation;activationEnergy"
+        "sinterAtomicVolume;atomicVolume" "sinterSurfaceEnergy;solidSurfaceEnergy" "sinterDihedral;dihedralAngle"
+        "sinterViscosity;tangentialViscosity" "sinterTemperature;sinteringTemperature")
+  list(GET pair 0 fix_id)
+  list(GET pair 1 property)
+  file(WRITE ${OVERRIDES}/drop_${property}.in "unfix ${fix_id}\n")
+  refusal_test(missing_${property} "missing property ${property} \\(.*\\). define it with 'fix ID all property/global ${property}"
+               -var overrides ${OVERRIDES}/drop_${property}.in)
+endforeach()
+file(WRITE ${OVERRIDES}/temperature_twice.in "variable sinteringTemperature equal 1323.15\n")
+refusal_test(temperature_twice "the temperature is given twice" -var overrides ${OVERRIDES}/temperature_twice.in)
+file(WRITE ${OVERRIDES}/schedule_infinite.in "unfix sinterTemperature\nvariable sinteringTemperature equal 1323.15*exp(1000*(step>5))\n")
+refusal_test(schedule_infinite "variable sinteringTemperature at step 6: sinteringTemperature = inf is not finite"
+             -var overrides ${OVERRIDES}/schedule_infinite.in)

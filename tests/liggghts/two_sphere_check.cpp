@@ -1,0 +1,121 @@
+// Compares a two-sphere CSV (t,h,a,vn) written by cases/two_spheres/in.two_spheres with the exact
+// quasi-static solution of sintering_law.h, within a tolerance derived from the error formulas:
+//
+//   The simulated overlap runs behind (or ahead of) the exact one by a time offset dt_off, so
+//   |h - h_exact| / h <= dt_off * f(h) / h with f = dh/dt of the exact solution, where
+//   dt_off <= (dt/2) ln(f(h0)/f(h)) + dt      (forward-Euler positions: a left Riemann sum of 1/f)
+//           + 2 m_c / c_n(h0)                 (inertia: start from rest and the lag m/c_n df/dt,
+//                                              integral of (m/c_n) |f'|/f dh <= m/c_n(h0) for
+//                                              f ~ h^-2, c_n ~ h^2).
+//   The bound is multiplied by a safety factor of 2 (f is only close to a power law).
+// Exit status 0 when every row is within its tolerance and the last row's tolerance is below
+// --max-final-tolerance (so that the comparison means something), 1 otherwise.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sintering_law.h"
+
+namespace {
+
+using namespace sintering;
+
+struct Row {
+  double t, h, a, vn;
+};
+
+std::vector<Row> readCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<Row> rows;
+  if (!std::getline(in, line) || line != "t,h,a,vn") {
+    std::cerr << path << ": expected the header t,h,a,vn, got '" << line << "'\n";
+    std::exit(2);
+  }
+  while (std::getline(in, line)) {
+    Row r{};
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &r.t, &r.h, &r.a, &r.vn) != 4) {
+      std::cerr << path << ": bad row '" << line << "'\n";
+      std::exit(2);
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, double> opt{{"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},
+                                    {"beta", 1.0},      {"dt", 1.0},        {"h0", 0.01},
+                                    {"density", 8960},  {"max-final-tolerance", 0.02}};
+  std::string csv;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    const std::string key = std::string(argv[k]).substr(2);
+    if (key == "csv")
+      csv = argv[k + 1];
+    else if (opt.count(key))
+      opt[key] = std::atof(argv[k + 1]);
+    else {
+      std::cerr << "unknown option " << argv[k] << "\n";
+      return 2;
+    }
+  }
+  // Copper, Table 1 (cases/include/copper.in).
+  const Material copper{5.12e-15, 1.05e5, 1.18e-29, 1.72, 146.0 * kPi / 180.0, 0.0};
+  const double r1 = opt["radius1"], r2 = opt["radius2"];
+  const double rstar = equivalentRadius(r1, r2);
+  const double delta_b = diffusionParameter(copper, opt["temperature"]);
+  const Coefficients c = makeCoefficients(copper, opt["temperature"]);
+  const double h0 = opt["h0"] * rstar;
+  const double dt = opt["dt"];
+  const double mass1 = opt["beta"] * opt["density"] * 4.0 / 3.0 * kPi * r1 * r1 * r1;
+  const double mass2 = opt["beta"] * opt["density"] * 4.0 / 3.0 * kPi * r2 * r2 * r2;
+  const double meff = mass1 * mass2 / (mass1 + mass2);
+  auto rate = [&](double h) {
+    const double a = neckRadius(c, rstar, h);
+    return sinteringForce(c, rstar, a) / normalDashpot(c, a);
+  };
+  const double inertial_delay = 2.0 * meff / normalDashpot(c, neckRadius(c, rstar, h0));
+
+  const std::vector<Row> rows = readCsv(csv);
+  if (rows.size() < 200) {
+    std::cerr << csv << ": " << rows.size() << " rows, expected at least 200\n";
+    return 1;
+  }
+  double worst_ratio = 0.0, worst_error = 0.0, final_tolerance = 0.0;
+  int failures = 0;
+  for (const Row& r : rows) {
+    const double h_exact = exact::overlap(h0, r.t, rstar, delta_b, copper.surfaceEnergy, copper.dihedralAngle);
+    const double f = rate(h_exact);
+    const double offset = 0.5 * dt * std::log(rate(h0) / f) + dt + inertial_delay;
+    const double tolerance = 2.0 * offset * f / h_exact + 1e-9;
+    const double error = std::fabs(r.h - h_exact) / h_exact;
+    const double neck_error = std::fabs(r.a - std::sqrt(2.0 * rstar * r.h)) / r.a;
+    if (!(error <= tolerance) || !(neck_error < 1e-9)) {
+      if (failures++ < 5)
+        std::cerr << "t = " << r.t << ": h = " << r.h << ", exact " << h_exact << ", relative error " << error
+                  << " > tolerance " << tolerance << " (or a != sqrt(2 R* h): " << neck_error << ")\n";
+    }
+    worst_ratio = std::max(worst_ratio, error / tolerance);
+    worst_error = std::max(worst_error, error);
+    final_tolerance = tolerance;
+  }
+  std::cout << csv << ": " << rows.size() << " rows, R* = " << rstar << " m, tau = "
+            << exact::timeUnit(rstar, delta_b, copper.surfaceEnergy) << " s, h_end/R* = " << rows.back().h / rstar
+            << ", max relative error " << worst_error << ", max error/tolerance " << worst_ratio
+            << ", final tolerance " << final_tolerance << "\n";
+  if (final_tolerance > opt["max-final-tolerance"]) {
+    std::cerr << "the final tolerance " << final_tolerance << " exceeds " << opt["max-final-tolerance"]
+              << ": the run does not test the law; choose a longer tend, a smaller dt or beta\n";
+    return 1;
+  }
+  if (failures) std::cerr << failures << " rows outside tolerance\n";
+  return failures ? 1 : 0;
+}
