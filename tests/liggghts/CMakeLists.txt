@@ -59,3 +59,19 @@ refusal_test(temperature_twice "the temperature is given twice" -var overrides $
 file(WRITE ${OVERRIDES}/schedule_infinite.in "unfix sinterTemperature\nvariable sinteringTemperature equal 1323.15*exp(1000*(step>5))\n")
 refusal_test(schedule_infinite "variable sinteringTemperature at step 6: sinteringTemperature = inf is not finite"
              -var overrides ${OVERRIDES}/schedule_infinite.in)
+
+# 1000 spheres in contact, 100 steps: 1 vs 2 MPI ranks, the plugin, and restarts.
+add_executable(compare_dumps compare_dumps.cpp)
+target_compile_options(compare_dumps PRIVATE ${SINTER_WARNINGS})
+function(lattice_test name mode)
+  add_test(NAME lattice.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lattice_test.sh ${mode} ${WORK}/lattice_${name} $<TARGET_FILE:liggghts-sinter>
+                   $<TARGET_FILE:liggghts_sintering> $<TARGET_FILE:compare_dumps> ${CMAKE_CURRENT_SOURCE_DIR} ${CASES} ${ARGN})
+  set_tests_properties(lattice.${name} PROPERTIES LABELS liggghts PROCESSORS 2)
+endfunction()
+lattice_test(mpi_implicit mpi)
+lattice_test(mpi_explicit mpi -var dashpot off -var beta 1e18)
+lattice_test(plugin_implicit plugin)
+lattice_test(plugin_explicit plugin -var dashpot off -var beta 1e18)
+lattice_test(restart_implicit restart)
+lattice_test(restart_explicit restart -var dashpot off -var beta 1e18)

@@ -30,7 +30,7 @@ struct Row {
   double t, h, a, vn;
 };
 
-std::vector<Row> readCsv(const std::string& path) {
+std::vector<Row> readCsv(const std::string &path) {
   std::ifstream in(path);
   std::string line;
   std::vector<Row> rows;
@@ -49,12 +49,12 @@ std::vector<Row> readCsv(const std::string& path) {
   return rows;
 }
 
-}  // namespace
+} // namespace
 
-int main(int argc, char** argv) {
-  std::map<std::string, double> opt{{"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},
-                                    {"beta", 1.0},      {"dt", 1.0},        {"h0", 0.01},
-                                    {"density", 8960},  {"max-final-tolerance", 0.02}};
+int main(int argc, char **argv) {
+  std::map<std::string, double> opt{
+      {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15}, {"beta", 1.0},
+      {"dt", 1.0},        {"h0", 0.01},       {"density", 8960},        {"max-final-tolerance", 0.02}};
   std::string csv;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = std::string(argv[k]).substr(2);
@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
   }
   double worst_ratio = 0.0, worst_error = 0.0, final_tolerance = 0.0;
   int failures = 0;
-  for (const Row& r : rows) {
-    const double h_exact = exact::overlap(h0, r.t, rstar, delta_b, copper.surfaceEnergy, copper.dihedralAngle);
+  for (const Row &r : rows) {
+    const double h_exact =
+        exact::overlap(h0, r.t, rstar, delta_b, copper.surfaceEnergy, copper.dihedralAngle);
     const double f = rate(h_exact);
     const double offset = 0.5 * dt * std::log(rate(h0) / f) + dt + inertial_delay;
     const double tolerance = 2.0 * offset * f / h_exact + 1e-9;
@@ -107,15 +108,16 @@ int main(int argc, char** argv) {
     worst_error = std::max(worst_error, error);
     final_tolerance = tolerance;
   }
-  std::cout << csv << ": " << rows.size() << " rows, R* = " << rstar << " m, tau = "
-            << exact::timeUnit(rstar, delta_b, copper.surfaceEnergy) << " s, h_end/R* = " << rows.back().h / rstar
-            << ", max relative error " << worst_error << ", max error/tolerance " << worst_ratio
-            << ", final tolerance " << final_tolerance << "\n";
+  std::cout << csv << ": " << rows.size() << " rows, R* = " << rstar
+            << " m, tau = " << exact::timeUnit(rstar, delta_b, copper.surfaceEnergy)
+            << " s, h_end/R* = " << rows.back().h / rstar << ", max relative error " << worst_error
+            << ", max error/tolerance " << worst_ratio << ", final tolerance " << final_tolerance << "\n";
   if (final_tolerance > opt["max-final-tolerance"]) {
     std::cerr << "the final tolerance " << final_tolerance << " exceeds " << opt["max-final-tolerance"]
               << ": the run does not test the law; choose a longer tend, a smaller dt or beta\n";
     return 1;
   }
-  if (failures) std::cerr << failures << " rows outside tolerance\n";
+  if (failures)
+    std::cerr << failures << " rows outside tolerance\n";
   return failures ? 1 : 0;
 }

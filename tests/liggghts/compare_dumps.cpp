@@ -1,0 +1,120 @@
+// compare_dumps A B [--rtol R] [--atol A --columns x,y,z]: compares two LIGGGHTS text dumps of one
+// frame (same columns, rows sorted by id) value by value: |a - b| <= R * max(|a|, |b|, 1e-6 * max |column|),
+// the last term keeping values that cross zero comparable; with --atol, |a - b| <= A on the listed columns.
+// Also checks that the total momentum of A is zero to 1e-10 of the sum of |m v| (Newton's third law: the
+// sintering forces are pairwise opposite) when A has columns mass, vx, vy, vz and --momentum is given.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+struct Dump {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+Dump read(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << path << ": cannot open\n";
+    std::exit(2);
+  }
+  Dump d;
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("ITEM: ATOMS", 0) == 0)
+      break;
+  std::istringstream header(line.substr(11));
+  for (std::string c; header >> c;)
+    d.columns.push_back(c);
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<double> row;
+    for (double v; fields >> v;)
+      row.push_back(v);
+    if (row.size() != d.columns.size()) {
+      std::cerr << path << ": row with " << row.size() << " values for " << d.columns.size() << " columns\n";
+      std::exit(2);
+    }
+    d.rows.push_back(row);
+  }
+  return d;
+}
+
+int column(const Dump &d, const std::string &name) {
+  auto it = std::find(d.columns.begin(), d.columns.end(), name);
+  return it == d.columns.end() ? -1 : static_cast<int>(it - d.columns.begin());
+}
+} // namespace
+
+int main(int argc, char **argv) {
+  if (argc < 3) {
+    std::cerr << "usage: compare_dumps A B [--rtol R] [--momentum]\n";
+    return 2;
+  }
+  double rtol = 1e-10, atol = -1.0;
+  bool momentum = false;
+  std::string only;
+  for (int k = 3; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == "--rtol" && k + 1 < argc)
+      rtol = std::atof(argv[++k]);
+    else if (arg == "--atol" && k + 1 < argc)
+      atol = std::atof(argv[++k]);
+    else if (arg == "--columns" && k + 1 < argc)
+      only = "," + std::string(argv[++k]) + ",";
+    else if (arg == "--momentum")
+      momentum = true;
+  }
+  const Dump a = read(argv[1]), b = read(argv[2]);
+  if (a.columns != b.columns || a.rows.size() != b.rows.size() || a.rows.empty()) {
+    std::cerr << "the dumps differ in columns or number of atoms\n";
+    return 1;
+  }
+  double worst = 0.0;
+  for (std::size_t c = 0; c < a.columns.size(); ++c) {
+    if (!only.empty() && only.find("," + a.columns[c] + ",") == std::string::npos)
+      continue;
+    double scale = 0.0;
+    for (const auto &row : a.rows)
+      scale = std::max(scale, std::fabs(row[c]));
+    for (std::size_t r = 0; r < a.rows.size(); ++r) {
+      const double x = a.rows[r][c], y = b.rows[r][c];
+      const double reference = std::max({std::fabs(x), std::fabs(y), 1e-6 * scale});
+      const double error = atol >= 0 ? std::fabs(x - y) : reference > 0 ? std::fabs(x - y) / reference : 0.0;
+      const double tolerance = atol >= 0 ? atol : rtol;
+      worst = std::max(worst, error);
+      if (!(error <= tolerance)) {
+        std::cerr << "row " << r + 1 << " column " << a.columns[c] << ": " << x << " vs " << y << " ("
+                  << (atol >= 0 ? "absolute " : "relative ") << error << " > " << tolerance << ")\n";
+        return 1;
+      }
+    }
+  }
+  std::cout << a.rows.size() << " atoms x " << a.columns.size() << " columns agree, max "
+            << (atol >= 0 ? "absolute" : "relative") << " difference " << worst << "\n";
+  if (momentum) {
+    const int m = column(a, "mass"), vx = column(a, "vx");
+    if (m < 0 || vx < 0) {
+      std::cerr << "--momentum needs columns mass and vx vy vz\n";
+      return 2;
+    }
+    double total[3] = {0, 0, 0}, magnitude = 0.0;
+    for (const auto &row : a.rows)
+      for (int k = 0; k < 3; ++k) {
+        total[k] += row[m] * row[vx + k];
+        magnitude += row[m] * std::fabs(row[vx + k]);
+      }
+    const double drift =
+        std::sqrt(total[0] * total[0] + total[1] * total[1] + total[2] * total[2]) / magnitude;
+    std::cout << "total momentum / sum |m v| = " << drift << "\n";
+    if (!(drift < 1e-10))
+      return 1;
+  }
+  return 0;
+}
