@@ -18,6 +18,8 @@ endfunction()
 two_sphere_test(implicit_equal_1050C radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 10 eta 0 h0 0.01 tend 3e5 integrator implicit)
 two_sphere_test(implicit_unequal_850C radius1 22e-6 radius2 40e-6 temperature 1123.15 beta 1e12 dt 20 eta 0.4 h0 0.02 tend 2e6 integrator implicit)
 two_sphere_test(implicit_paper_beta_dt radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator implicit)
+two_sphere_test(sliding_decay_implicit radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e18 dt 0.002 eta 1 h0 0.05 tend 10 ut0 1e-8 integrator implicit)
+two_sphere_test(sliding_decay_explicit radius1 22e-6 radius2 30e-6 temperature 1323.15 beta 1e18 dt 0.002 eta 0.5 h0 0.05 tend 12 ut0 1e-8 integrator explicit)
 two_sphere_test(explicit_equal_950C radius1 30e-6 radius2 30e-6 temperature 1223.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 4e5 integrator explicit)
 two_sphere_test(explicit_unequal_1050C radius1 20e-6 radius2 35e-6 temperature 1323.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 2e5 integrator explicit)
 

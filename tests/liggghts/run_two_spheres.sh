@@ -8,7 +8,8 @@ mkdir -p "$work"
 vars=() checks=()
 while (($# >= 2)); do
   vars+=(-var "$1" "$2")
-  case $1 in radius1 | radius2 | temperature | beta | dt | h0) checks+=("--$1" "$2") ;; esac
+  case $1 in radius1 | radius2 | temperature | beta | dt | h0 | eta | ut0) checks+=("--$1" "$2") ;; esac
+  [[ $1 == ut0 ]] && vars+=(-var slip "$work/slip.csv") && checks+=(--slip "$work/slip.csv")
   shift 2
 done
 stdbuf -oL "$liggghts" -in "$cases/two_spheres/in.two_spheres" -log "$work/log.liggghts" -echo none -screen none \

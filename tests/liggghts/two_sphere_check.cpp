@@ -8,6 +8,10 @@
 //                                              integral of (m/c_n) |f'|/f dh <= m/c_n(h0) for
 //                                              f ~ h^-2, c_n ~ h^2).
 //   The bound is multiplied by a safety factor of 2 (f is only close to a power law).
+// With --slip FILE (t,ut from -var slip) and --eta, it also checks that a seeded sliding velocity
+// decays as du/dt = -(eta c_t / m_t) u (Eq. 2b), m_t the sliding-mode mass of sintering_law.h:
+// ln(u/u0) = -integral of eta c_t(h(t)) / m_t dt, to 1 % of the integral (trapezoid rule over the
+// rows; the implicit kick adds a relative error of about k dt / 2, the explicit one about the same).
 // Exit status 0 when every row is within its tolerance and the last row's tolerance is below
 // --max-final-tolerance (so that the comparison means something), 1 otherwise.
 #include <cmath>
@@ -49,17 +53,57 @@ std::vector<Row> readCsv(const std::string &path) {
   return rows;
 }
 
+// Compares ln(u/u0) with -integral of k(h(t)) dt while u/u0 > 1e-6.
+template <typename Rate>
+bool slipDecays(const std::string &path, const std::vector<Row> &rows, double u0, Rate rate) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  if (line != "t,ut") {
+    std::cerr << path << ": expected the header t,ut\n";
+    return false;
+  }
+  double integral = 0.0, t_previous = 0.0, k_previous = rate(rows.front().h), worst = 0.0;
+  std::size_t checked = 0;
+  for (const Row &r : rows) {
+    double t = 0.0, u = 0.0;
+    if (!std::getline(in, line) || std::sscanf(line.c_str(), "%lf,%lf", &t, &u) != 2 || t != r.t) {
+      std::cerr << path << ": rows do not match the overlap file at t = " << r.t << "\n";
+      return false;
+    }
+    const double k = rate(r.h);
+    integral += 0.5 * (k + k_previous) * (t - t_previous);
+    t_previous = t;
+    k_previous = k;
+    if (u < 1e-6 * u0)
+      break;
+    const double error = std::fabs(-std::log(u / u0) - integral) / integral;
+    worst = std::max(worst, error);
+    ++checked;
+    if (!(error < 0.01)) {
+      std::cerr << path << ": t = " << t << ", ln(u0/u) = " << -std::log(u / u0) << ", predicted " << integral
+                << " (relative error " << error << ")\n";
+      return false;
+    }
+  }
+  std::cout << path << ": slip decay over " << checked << " rows down to ln(u0/u) = " << integral
+            << ", max relative error " << worst << "\n";
+  return checked >= 100 && integral > 3.0;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
   std::map<std::string, double> opt{
-      {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15}, {"beta", 1.0},
-      {"dt", 1.0},        {"h0", 0.01},       {"density", 8960},        {"max-final-tolerance", 0.02}};
-  std::string csv;
+      {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},      {"beta", 1.0}, {"dt", 1.0},
+      {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},  {"ut0", 0.0}};
+  std::string csv, slip;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = std::string(argv[k]).substr(2);
     if (key == "csv")
       csv = argv[k + 1];
+    else if (key == "slip")
+      slip = argv[k + 1];
     else if (opt.count(key))
       opt[key] = std::atof(argv[k + 1]);
     else {
@@ -68,7 +112,7 @@ int main(int argc, char **argv) {
     }
   }
   // Copper, Table 1 (cases/include/copper.in).
-  const Material copper{5.12e-15, 1.05e5, 1.18e-29, 1.72, 146.0 * kPi / 180.0, 0.0};
+  const Material copper{5.12e-15, 1.05e5, 1.18e-29, 1.72, 146.0 * kPi / 180.0, opt["eta"]};
   const double r1 = opt["radius1"], r2 = opt["radius2"];
   const double rstar = equivalentRadius(r1, r2);
   const double delta_b = diffusionParameter(copper, opt["temperature"]);
@@ -89,6 +133,19 @@ int main(int argc, char **argv) {
     std::cerr << csv << ": " << rows.size() << " rows, expected at least 200\n";
     return 1;
   }
+  // A sliding pair is not the symmetric problem of the exact solution (the slide also moves the
+  // centres apart), so only the decay of the slip is checked.
+  if (!slip.empty())
+    return slipDecays(slip, rows, opt["ut0"],
+                      [&](double h) {
+                        const double a = neckRadius(c, rstar, h);
+                        const double lever = 0.5 * (r1 + r2 - h);
+                        const double m_t =
+                            slidingMass(mass1, mass2, 0.4 * mass1 * r1 * r1, 0.4 * mass2 * r2 * r2, lever);
+                        return tangentialDashpot(c, rstar, a) / m_t;
+                      })
+               ? 0
+               : 1;
   double worst_ratio = 0.0, worst_error = 0.0, final_tolerance = 0.0;
   int failures = 0;
   for (const Row &r : rows) {
