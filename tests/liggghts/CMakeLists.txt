@@ -11,7 +11,7 @@ set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 # name, then -var pairs of in.two_spheres (the checker takes the same values).
 function(two_sphere_test name)
   add_test(NAME two_spheres.${name}
-           COMMAND ${RUN} $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check> ${CASES} ${WORK}/${name} ${ARGN})
+           COMMAND ${RUN} ${CASES}/two_spheres/in.two_spheres $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check> ${CASES} ${WORK}/${name} ${ARGN})
   set_tests_properties(two_spheres.${name} PROPERTIES LABELS liggghts)
 endfunction()
 
@@ -20,6 +20,16 @@ two_sphere_test(implicit_unequal_850C radius1 22e-6 radius2 40e-6 temperature 11
 two_sphere_test(implicit_paper_beta_dt radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator implicit)
 two_sphere_test(sliding_decay_implicit radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e18 dt 0.002 eta 1 h0 0.05 tend 10 ut0 1e-8 integrator implicit)
 two_sphere_test(sliding_decay_explicit radius1 22e-6 radius2 30e-6 temperature 1323.15 beta 1e18 dt 0.002 eta 0.5 h0 0.05 tend 12 ut0 1e-8 integrator explicit)
+# A sphere on a primitive and on a mesh wall: the same law with R* = 2 R, meff = m.
+foreach(wall primitive mesh)
+  foreach(dashpot on off)
+    add_test(NAME sphere_wall.${wall}_dashpot_${dashpot}
+             COMMAND ${RUN} ${CMAKE_CURRENT_SOURCE_DIR}/in.sphere_wall $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check>
+                     ${CASES} ${WORK}/wall_${wall}_${dashpot} wall ${wall} dashpot ${dashpot} radius1 22e-6 temperature 1323.15
+                     beta 1e19 dt 2 h0 0.02 tend 1e6)
+    set_tests_properties(sphere_wall.${wall}_dashpot_${dashpot} PROPERTIES LABELS liggghts)
+  endforeach()
+endforeach()
 two_sphere_test(explicit_equal_950C radius1 30e-6 radius2 30e-6 temperature 1223.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 4e5 integrator explicit)
 two_sphere_test(explicit_unequal_1050C radius1 20e-6 radius2 35e-6 temperature 1323.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 2e5 integrator explicit)
 

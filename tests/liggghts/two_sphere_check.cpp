@@ -96,7 +96,8 @@ bool slipDecays(const std::string &path, const std::vector<Row> &rows, double u0
 int main(int argc, char **argv) {
   std::map<std::string, double> opt{
       {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},      {"beta", 1.0}, {"dt", 1.0},
-      {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},  {"ut0", 0.0}};
+      {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},  {"ut0", 0.0},
+      {"wall", 0.0}};
   std::string csv, slip;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = std::string(argv[k]).substr(2);
@@ -114,14 +115,16 @@ int main(int argc, char **argv) {
   // Copper, Table 1 (cases/include/copper.in).
   const Material copper{5.12e-15, 1.05e5, 1.18e-29, 1.72, 146.0 * kPi / 180.0, opt["eta"]};
   const double r1 = opt["radius1"], r2 = opt["radius2"];
-  const double rstar = equivalentRadius(r1, r2);
+  // --wall 1: sphere 1 on a flat wall, R* = 2 R1 and meff = m1 (the limit R2 -> infinity).
+  const bool wall = opt["wall"] != 0.0;
+  const double rstar = wall ? wallEquivalentRadius(r1) : equivalentRadius(r1, r2);
   const double delta_b = diffusionParameter(copper, opt["temperature"]);
   const Coefficients c = makeCoefficients(copper, opt["temperature"]);
   const double h0 = opt["h0"] * rstar;
   const double dt = opt["dt"];
   const double mass1 = opt["beta"] * opt["density"] * 4.0 / 3.0 * kPi * r1 * r1 * r1;
   const double mass2 = opt["beta"] * opt["density"] * 4.0 / 3.0 * kPi * r2 * r2 * r2;
-  const double meff = mass1 * mass2 / (mass1 + mass2);
+  const double meff = wall ? mass1 : mass1 * mass2 / (mass1 + mass2);
   auto rate = [&](double h) {
     const double a = neckRadius(c, rstar, h);
     return sinteringForce(c, rstar, a) / normalDashpot(c, a);
