@@ -1,5 +1,5 @@
 // LIGGGHTS normal model `sintering`: Eq. (2a) of Wang & Chen (2012) through sintering_law.h.
-//   pair_style gran model sintering [implicitDashpot on|off] [stabilityCheck on|off] tangential ...
+//   pair_style gran model sintering tangential ... [implicitDashpot on|off] [stabilityCheck on|off]
 #ifndef NORMAL_MODEL_SINTERING_H
 #define NORMAL_MODEL_SINTERING_H
 
@@ -15,22 +15,16 @@ namespace ContactModels {
 template <> class NormalModel<NORMAL_SINTERING> : public NormalModelBase {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *cmb)
-      : NormalModelBase(lmp, hsetup, cmb), parameters_(lmp), contacts_(lmp), wall_(cmb->is_wall()) {}
+      : NormalModelBase(lmp, hsetup, cmb), state_(lmp), wall_(cmb->is_wall()) {}
 
-  void registerSettings(Settings &settings) {
-    settings.registerOnOff("implicitDashpot", implicit_, true);
-    settings.registerOnOff("stabilityCheck", stability_check_, true);
-  }
+  void registerSettings(Settings &settings) { state_.registerSettings(settings); }
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
-  void connectToProperties(PropertyRegistry &) {
-    parameters_.connect("model sintering", false);
-    contacts_.connect();
-  }
+  void connectToProperties(PropertyRegistry &) { state_.connect("model sintering", false); }
   double stressStrainExponent() { return 1.0; }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {
     if (!wall_)
-      contacts_.count();
+      state_.contacts.count();
   }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void surfacesClose(SurfacesCloseData &, ForceData &, ForceData &) {}
@@ -39,24 +33,22 @@ public:
     using namespace sintering;
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
-    const Coefficients &c = parameters_.at(sidata.itype, sidata.jtype);
-    const double rstar =
-        sidata.is_wall ? wallEquivalentRadius(sidata.radi) : equivalentRadius(sidata.radi, sidata.radj);
-    const double neck = neckRadius(c, rstar, sidata.deltan);
-    const double dashpot = normalDashpot(c, neck);
+    const Coefficients &c = state_.parameters.at(sidata.itype, sidata.jtype);
+    const liggghts::ContactGeometry g =
+        liggghts::contactGeometry(c, sidata.is_wall, sidata.radi, sidata.radj, sidata.deltan);
+    const double dashpot = normalDashpot(c, g.neck_radius);
     const double dt = update->dt;
-    const double mass = sidata.is_wall
-                            ? contactMass(sidata.mi, contacts_.at(sidata.i) + 1, 1)
-                            : contactMass(sidata.meff, contacts_.at(sidata.i), contacts_.at(sidata.j));
+    const liggghts::ContactCounts &z = state_.contacts;
+    const double mass = sidata.is_wall ? contactMass(sidata.mi, z.at(sidata.i) + 1, 1)
+                                       : contactMass(sidata.meff, z.at(sidata.i), z.at(sidata.j));
+    if (state_.unstable(dashpot, dt, mass))
+      liggghts::reportUnstableDashpot(
+          lmp, "normal", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
+          dashpot, dt, mass, state_.parameters.massScaling(), g.neck_radius / g.equivalent_radius);
 
     // Eq. (2a) with dh/dt = -vn (vn > 0 separating), positive = repulsive along en = (xi - xj)/r.
-    double fn = -dashpot * sidata.vn - sinteringForce(c, rstar, neck);
-    if (implicit_)
-      fn *= implicitFactor(dashpot, dt, mass);
-    else if (stability_check_ && stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit)
-      liggghts::reportUnstableDashpot(lmp, "normal", atom->tag[sidata.i],
-                                      sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall, dashpot, dt,
-                                      mass, parameters_.massScaling(), neck / rstar);
+    const double fn = (-dashpot * sidata.vn - sinteringForce(c, g.equivalent_radius, g.neck_radius)) *
+                      state_.gain(dashpot, dt, mass);
     sidata.Fn = fn;
 
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
@@ -67,11 +59,8 @@ public:
   }
 
 private:
-  sintering::liggghts::Parameters parameters_;
-  sintering::liggghts::ContactCounts contacts_;
+  sintering::liggghts::ModelState state_;
   bool wall_;
-  bool implicit_ = true;
-  bool stability_check_ = true;
 };
 
 } // namespace ContactModels

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pointers.h"
+#include "settings.h"
 #include "sintering_law.h"
 #include "sintering_parameters.h"
 
@@ -73,6 +74,32 @@ public:
 private:
   LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;
 };
+
+// What both sintering models hold: parameters, contact counts and the integrator settings
+//   implicitDashpot on|off (default on), stabilityCheck on|off (default on).
+class ModelState {
+public:
+  explicit ModelState(LAMMPS_NS::LAMMPS *lmp) : parameters(lmp), contacts(lmp) {}
+  void registerSettings(Settings &settings);
+  void connect(const char *caller, bool tangential);
+  // Dashpot force gain: 1 for the explicit dashpot, implicitFactor() for the implicit one.
+  double gain(double dashpot, double dt, double mass) const;
+  // True when the explicit dashpot is checked and beyond its stability limit.
+  bool unstable(double dashpot, double dt, double mass) const;
+
+  Parameters parameters;
+  ContactCounts contacts;
+  bool implicit = true;
+  bool stability_check = true;
+};
+
+// R* and the Coble neck of a contact (sintering_law.h); a wall is the limit R2 -> infinity.
+struct ContactGeometry {
+  double equivalent_radius;
+  double neck_radius;
+};
+ContactGeometry contactGeometry(const Coefficients &c, bool wall, double radius_i, double radius_j,
+                                double overlap);
 
 // Stops the run when the explicit dashpot of a contact is beyond c dt / m = 2, with the values and
 // the smallest stable mass scaling and largest time step.

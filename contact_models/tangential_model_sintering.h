@@ -16,17 +16,11 @@ namespace ContactModels {
 template <> class TangentialModel<TANGENTIAL_SINTERING> : public TangentialModelBase {
 public:
   TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *cmb)
-      : TangentialModelBase(lmp, hsetup, cmb), parameters_(lmp), contacts_(lmp) {}
+      : TangentialModelBase(lmp, hsetup, cmb), state_(lmp) {}
 
-  void registerSettings(Settings &settings) {
-    settings.registerOnOff("implicitDashpot", implicit_, true);
-    settings.registerOnOff("stabilityCheck", stability_check_, true);
-  }
+  void registerSettings(Settings &settings) { state_.registerSettings(settings); }
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
-  void connectToProperties(PropertyRegistry &) {
-    parameters_.connect("tangential sintering", true);
-    contacts_.connect();
-  }
+  void connectToProperties(PropertyRegistry &) { state_.connect("tangential sintering", true); }
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void surfacesClose(SurfacesCloseData &, ForceData &, ForceData &) {}
@@ -35,11 +29,10 @@ public:
     using namespace sintering;
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
-    const Coefficients &c = parameters_.at(sidata.itype, sidata.jtype);
-    const double rstar =
-        sidata.is_wall ? wallEquivalentRadius(sidata.radi) : equivalentRadius(sidata.radi, sidata.radj);
-    const double neck = neckRadius(c, rstar, sidata.deltan);
-    const double dashpot = tangentialDashpot(c, rstar, neck);
+    const Coefficients &c = state_.parameters.at(sidata.itype, sidata.jtype);
+    const liggghts::ContactGeometry g =
+        liggghts::contactGeometry(c, sidata.is_wall, sidata.radi, sidata.radj, sidata.deltan);
+    const double dashpot = tangentialDashpot(c, g.equivalent_radius, g.neck_radius);
     if (dashpot == 0.0)
       return;
 
@@ -60,13 +53,11 @@ public:
 
     const double dt = update->dt;
     const double mass = slidingShare(sidata, lever);
-    double gain = dashpot;
-    if (implicit_)
-      gain *= implicitFactor(dashpot, dt, mass);
-    else if (stability_check_ && stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit)
-      liggghts::reportUnstableDashpot(lmp, "tangential", atom->tag[sidata.i],
-                                      sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall, dashpot, dt,
-                                      mass, parameters_.massScaling(), neck / rstar);
+    if (state_.unstable(dashpot, dt, mass))
+      liggghts::reportUnstableDashpot(
+          lmp, "tangential", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
+          dashpot, dt, mass, state_.parameters.massScaling(), g.neck_radius / g.equivalent_radius);
+    const double gain = dashpot * state_.gain(dashpot, dt, mass);
 
     // Eq. (2b) and the torque (-lever en) x F, the same on both spheres (Sect. 2.1).
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
@@ -91,16 +82,14 @@ private:
     constexpr double kSphereInertia = 0.4; // I = 2/5 m r^2, as LIGGGHTS integrates spheres
     const double inertia_i = kSphereInertia * sidata.mi * sidata.radi * sidata.radi;
     if (sidata.is_wall)
-      return contactMass(slidingMass(sidata.mi, 0.0, inertia_i, 0.0, lever), contacts_.at(sidata.i) + 1, 1);
+      return contactMass(slidingMass(sidata.mi, 0.0, inertia_i, 0.0, lever), state_.contacts.at(sidata.i) + 1,
+                         1);
     const double inertia_j = kSphereInertia * sidata.mj * sidata.radj * sidata.radj;
-    return contactMass(slidingMass(sidata.mi, sidata.mj, inertia_i, inertia_j, lever), contacts_.at(sidata.i),
-                       contacts_.at(sidata.j));
+    return contactMass(slidingMass(sidata.mi, sidata.mj, inertia_i, inertia_j, lever),
+                       state_.contacts.at(sidata.i), state_.contacts.at(sidata.j));
   }
 
-  sintering::liggghts::Parameters parameters_;
-  sintering::liggghts::ContactCounts contacts_;
-  bool implicit_ = true;
-  bool stability_check_ = true;
+  sintering::liggghts::ModelState state_;
 };
 
 } // namespace ContactModels
