@@ -45,6 +45,16 @@ std::string list_ids(const std::vector<std::int64_t> &ids) {
   return text;
 }
 
+// find_pairs, with the frame named in its errors.
+std::vector<Pair> search(const Frame &frame, const Points &points, const Box *box, double cutoff,
+                         unsigned threads) {
+  try {
+    return find_pairs(points, box, cutoff, threads);
+  } catch (const InputError &e) {
+    throw InputError(where(frame) + ": " + e.what());
+  }
+}
+
 double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 } // namespace
@@ -65,7 +75,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
 
   const Points points{first.x.data(), first.y.data(), first.z.data(), n};
   const Box *box = periodic_box(first);
-  pairs_ = find_pairs(points, box, options.cutoff_factor * mean_radius_, options.threads);
+  pairs_ = search(first, points, box, options.cutoff_factor * mean_radius_, options.threads);
   const double scale = options.raw_variance ? 1 : 1 / mean_radius_;
   double sum = 0;
   for (const Pair &p : pairs_) {
@@ -249,7 +259,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     Stopwatch watch(times.coordination);
     const double max_radius = n > 0 ? *std::max_element(gr_.begin(), gr_.end()) : 0;
     std::size_t contacts = 0;
-    for (const Pair &p : find_pairs(points, box, 2 * max_radius, options_.threads)) {
+    for (const Pair &p : search(frame, points, box, 2 * max_radius, options_.threads)) {
       double d[3];
       separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);
       const double reach = gr_[p.i] + gr_[p.j];

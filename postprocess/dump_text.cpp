@@ -64,6 +64,7 @@ struct Layout {
   std::array<bool, 3> image_column{};     // ix/iy/iz read (only with x/y/z)
   bool has_type = false;
   bool has_diameter = false;
+  bool images() const { return image_column[0] || image_column[1] || image_column[2]; }
 };
 
 Layout make_layout(std::string_view names, const LineReader &lines, std::string_view line) {
@@ -141,6 +142,8 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
         lines.fail(triclinic ? "expected 'lo hi tilt' numbers" : "expected 'lo hi' numbers", line);
     if (!trim(fields).empty())
       lines.fail("unexpected text after the box bounds", line);
+    if (!(row[0] < row[1]))
+      lines.fail("expected lo < hi", line);
   }
   box.xy = bounds[0][2];
   box.xz = bounds[1][2];
@@ -152,7 +155,7 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
   box.hi = {bounds[0][1] - xshift_hi, bounds[1][1] - std::max(0.0, box.yz), bounds[2][1]};
   for (int d = 0; d < 3; ++d)
     if (!(box.hi[d] > box.lo[d]))
-      lines.fail("box bounds must satisfy lo < hi", flags_text);
+      lines.fail("tilt factors larger than the box", flags_text);
   return box;
 }
 
@@ -185,10 +188,11 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     if (i == frame.size())
       reserve(std::min(n, 2 * i));
     std::string_view line;
-    if (!lines.next(line))
-      lines.fail("unexpected end of file: ITEM: ATOMS announced " + std::to_string(n) + " atoms, found " +
-                     std::to_string(i),
-                 "");
+    const bool more = lines.next(line);
+    if (!more || is_item(line))
+      lines.fail((more ? "" : "unexpected end of file: ") + std::string("ITEM: ATOMS announced ") +
+                     std::to_string(n) + " atoms, found " + std::to_string(i),
+                 more ? line : "");
     std::string_view rest = line;
     for (std::size_t c = 0; c < ncolumns; ++c) {
       const std::string_view token = next_token(rest);
@@ -239,10 +243,7 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
   if (layout.has_diameter)
     for (double &r : frame.radius)
       r *= 0.5;
-  const bool images = layout.image_column[0] || layout.image_column[1] || layout.image_column[2];
-  if (images && !frame.box)
-    lines.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", "");
-  if (images) {
+  if (layout.images()) {
     const Box &b = *frame.box;
     const auto flag = [&](int d, std::size_t i) { return image[d].empty() ? 0.0 : double(image[d][i]); };
     for (std::size_t i = 0; i < n; ++i) {
@@ -288,11 +289,13 @@ bool TextDumpReader::next(Frame &frame) {
     if (header == "NUMBER OF ATOMS") {
       natoms = read_integer_line(lines_, "NUMBER OF ATOMS");
     } else if (header == "BOX BOUNDS" || header.substr(0, 11) == "BOX BOUNDS ") {
-      frame.box = read_box(lines_, header.substr(10));
+      frame.box = read_box(lines_, trim(header.substr(10)));
     } else if (header.substr(0, 5) == "ATOMS" && (header.size() == 5 || is_space(header[5]))) {
       if (natoms < 0)
         lines_.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS", line);
       const Layout layout = make_layout(header.substr(5), lines_, line);
+      if (layout.images() && !frame.box)
+        lines_.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame);
       return true;
     } else {

@@ -68,6 +68,7 @@ bool is_vtk_file(const std::string &path) {
 void read_vtk_frame(const std::string &path, Frame &frame) {
   if (!std::ifstream(path))
     throw InputError(path + ": cannot open");
+  vtkObject::GlobalWarningDisplayOff(); // errors come back as InputError, not on VTK's output window
   vtkNew<ErrorCatcher> errors;
   vtkSmartPointer<vtkDataObject> output;
   if (extension(path) == ".vtk") {

@@ -12,7 +12,8 @@ bool is_vtk_file(const std::string &path);
 
 // Reads the frame of one VTK file: points, point arrays `id`, `radius` (or `diameter`) and optional
 // `type`; the step is the last group of digits in the file name (LIGGGHTS puts it there for `*`). VTK
-// files carry no periodicity, so the frame has no box. Throws InputError naming the file.
+// files carry no periodicity, so the frame has no box. Throws InputError naming the file (and turns off
+// VTK's own printing of warnings and errors).
 void read_vtk_frame(const std::string &path, Frame &frame);
 
 } // namespace sinter

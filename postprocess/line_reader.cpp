@@ -28,10 +28,15 @@ public:
 
   std::size_t read(char *buffer, std::size_t size) override {
     const int n = gzread(file_, buffer, static_cast<unsigned>(std::min<std::size_t>(size, INT_MAX)));
-    if (n < 0) {
-      int code = 0;
-      const char *message = gzerror(file_, &code);
-      throw InputError(path_ + ": read error: " + (code == Z_ERRNO ? std::strerror(errno) : message));
+    int code = Z_OK;
+    const char *message = gzerror(file_, &code);
+    // A truncated gzip stream is a soft error for zlib (Z_BUF_ERROR, then reads of 0 bytes): catch it at
+    // the end, before the reader takes the cut-off last line for a complete one.
+    if (n < 0 || (n == 0 && code == Z_BUF_ERROR)) {
+      std::string_view what = code == Z_ERRNO ? std::strerror(errno) : message;
+      if (what.substr(0, path_.size() + 2) == path_ + ": ") // zlib's messages start with the path
+        what.remove_prefix(path_.size() + 2);
+      throw InputError(path_ + ": read error: " + std::string(what));
     }
     return static_cast<std::size_t>(n);
   }

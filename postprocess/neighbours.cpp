@@ -1,5 +1,7 @@
 #include "neighbours.h"
 
+#include "format.h"
+
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -68,8 +70,8 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   double margin[3];
   for (int d = 0; d < 3; ++d) {
     if (b.periodic[d] && !(b.width(d) > 2 * cutoff))
-      throw InputError("periodic box width " + std::to_string(b.width(d)) + " along " + "xyz"[d] +
-                       " is not larger than twice the search cutoff " + std::to_string(cutoff));
+      throw InputError("periodic box width " + format_number(b.width(d)) + " along " + "xyz"[d] +
+                       " is not larger than twice the search cutoff " + format_number(cutoff));
     margin[d] = cutoff / b.width(d);
   }
   const double lx = b.length(0), ly = b.length(1), lz = b.length(2);
@@ -120,7 +122,7 @@ std::vector<Pair> find_pairs(const Points &points, const Box *box, double cutoff
   if (points.n >= UINT32_MAX)
     throw InputError("too many particles for the neighbour search: " + std::to_string(points.n));
   const Cloud cloud = make_cloud(points, box, cutoff);
-  const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32));
   const double radius2 = cutoff * cutoff;
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(points.n / 4096 + 1)));
   std::vector<std::vector<Pair>> parts(threads);

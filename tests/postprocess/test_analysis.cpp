@@ -1,0 +1,318 @@
+// Known answers of the agglomeration measures (paper Sect. 3.1, 3.2; densification in Sect. 3).
+#include "analysis.h"
+#include "neighbours.h"
+#include "synthetic.h"
+#include "test_util.h"
+#include "volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace sinter::test {
+namespace {
+
+// Brute-force coordination: contacts r_ij < R_i + R_j (minimum image along periodic directions).
+double brute_force_coordination(const Frame &f) {
+  std::size_t contacts = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t j = i + 1; j < f.size(); ++j) {
+      double d[3] = {f.x[j] - f.x[i], f.y[j] - f.y[i], f.z[j] - f.z[i]};
+      if (f.box && f.box->any_periodic())
+        f.box->minimum_image(d[0], d[1], d[2]);
+      const double reach = f.radius[i] + f.radius[j];
+      contacts += d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
+    }
+  return 2.0 * static_cast<double>(contacts) / static_cast<double>(f.size());
+}
+
+FrameMetrics analyse(Analysis &a, const Frame &f) {
+  StepTimes times;
+  return a.analyse(f, nullptr, times);
+}
+
+std::array<double, 3> centroid(const Frame &f) {
+  std::array<double, 3> c{};
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    c[0] += f.x[i] / static_cast<double>(f.size());
+    c[1] += f.y[i] / static_cast<double>(f.size());
+    c[2] += f.z[i] / static_cast<double>(f.size());
+  }
+  return c;
+}
+
+} // namespace
+} // namespace sinter::test
+
+namespace sinter {
+void PrintTo(VolumeMethod method, std::ostream *out) {
+  *out << (method == VolumeMethod::Gyration ? "gyration" : method == VolumeMethod::Hull ? "hull" : "box");
+}
+} // namespace sinter
+
+namespace sinter::test {
+namespace {
+
+class AffineShrink : public ::testing::TestWithParam<VolumeMethod> {};
+
+// Shrinking every position by s about the initial centroid: theta = 0, the normalised variance scales
+// by s^2 (the first frame's mean radius normalises every frame), and V scales by s^3 so that
+// (D - D0)/D0 = s^-3 - 1.
+TEST_P(AffineShrink, GivesZeroAngleScaledVarianceAndKnownDensification) {
+  const double s = 0.9;
+  Frame first = lattice_frame(343, 1.9, 1, 11); // overlapping neighbours: coordination > 0
+  const auto c = centroid(first);
+  if (GetParam() == VolumeMethod::Box)
+    first.box->periodic = {true, true, true};
+  Frame later = shrunk(first, s, c.data(), 1000);
+  if (GetParam() == VolumeMethod::Box)
+    for (int d = 0; d < 3; ++d) {
+      later.box->lo[d] = c[d] + s * (first.box->lo[d] - c[d]);
+      later.box->hi[d] = c[d] + s * (first.box->hi[d] - c[d]);
+    }
+  AnalysisOptions options;
+  options.volume = GetParam();
+  Analysis a(first, options);
+  const FrameMetrics m0 = analyse(a, first), m1 = analyse(a, later);
+  EXPECT_EQ(m0.n, 343u);
+  EXPECT_EQ(m0.densification, 0);
+  EXPECT_TRUE(std::isnan(m0.theta_mean_deg)); // nobody moved
+  EXPECT_NEAR(m1.densification, std::pow(s, -3) - 1, 1e-12);
+  EXPECT_NEAR(m1.theta_mean_deg, 0, 1e-6);
+  EXPECT_GT(m0.variance, 0);
+  EXPECT_NEAR(m1.variance / m0.variance, s * s, 1e-12);
+  EXPECT_NEAR(m0.coordination_mean, brute_force_coordination(first), 0);
+  EXPECT_NEAR(m1.coordination_mean, brute_force_coordination(later), 0);
+  EXPECT_GT(m1.coordination_mean, m0.coordination_mean);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryVolume, AffineShrink,
+                         ::testing::Values(VolumeMethod::Gyration, VolumeMethod::Hull, VolumeMethod::Box));
+
+// Four spheres of radius 2 on the x axis at 0, 4, 8, 20; the centroid (8,0,0) is particle C.
+// Pairs within r_c = 3 * 2 = 6: A-B and B-C (distance 4 = R_A + R_B: touching, not overlapping).
+// B moves by (2, 2, 0): A-B = sqrt(40), B-C = sqrt(8); in mean radii sqrt(10) and sqrt(2), whose
+// population variance is ((sqrt(10) - sqrt(2)) / 2)^2 = 3 - sqrt(5). B's angle to the centre
+// direction (1,0,0) is 45 degrees; A, C, D did not move (C sits at the centre anyway). Contacts after
+// the move: B-C only, so the mean coordination is 2/4.
+Frame four_spheres() {
+  Frame f;
+  f.resize(4);
+  f.id = {1, 2, 3, 4};
+  f.x = {0, 4, 8, 20};
+  f.y = {0, 0, 0, 0};
+  f.z = {0, 0, 0, 0};
+  f.radius = {2, 2, 2, 2};
+  return f;
+}
+
+TEST(SingleMovedParticle, HandComputedVarianceAngleAndCoordination) {
+  const Frame first = four_spheres();
+  Frame moved = first;
+  moved.step = 1;
+  moved.x[1] += 2;
+  moved.y[1] += 2;
+  Analysis a(first, AnalysisOptions{});
+  ASSERT_EQ(a.pairs().size(), 2u);
+  EXPECT_EQ(a.mean_radius(), 2);
+  const FrameMetrics m0 = analyse(a, first), m1 = analyse(a, moved);
+  EXPECT_EQ(m0.variance, 0);
+  EXPECT_EQ(m0.coordination_mean, 0); // touching is not overlapping
+  EXPECT_NEAR(m1.variance, 3 - std::sqrt(5.0), 1e-14);
+  EXPECT_NEAR(m1.theta_mean_deg, 45, 1e-12);
+  EXPECT_EQ(m1.coordination_mean, 0.5);
+  EXPECT_TRUE(std::isnan(m1.densification)); // collinear centres: det G = 0, V undefined
+
+  AnalysisOptions raw;
+  raw.raw_variance = true;
+  Analysis b(first, raw);
+  analyse(b, first);
+  EXPECT_NEAR(analyse(b, moved).variance, 4 * (3 - std::sqrt(5.0)), 1e-13);
+}
+
+TEST(SingleMovedParticle, PerParticleFields) {
+  const Frame first = four_spheres();
+  Frame moved = first;
+  moved.x[1] += 2;
+  moved.y[1] += 2;
+  AnalysisOptions options;
+  options.particle_fields = true;
+  Analysis a(first, options);
+  ParticleFields f;
+  StepTimes times;
+  a.analyse(moved, &f, times);
+  EXPECT_EQ(f.id, (std::vector<std::int64_t>{1, 2, 3, 4}));
+  EXPECT_EQ(f.coordination, (std::vector<int>{0, 1, 1, 0}));
+  EXPECT_EQ(f.displacement, (std::vector<double>{0, 0, 0, 2, 2, 0, 0, 0, 0, 0, 0, 0}));
+  EXPECT_TRUE(std::isnan(f.theta_deg[0]));
+  EXPECT_NEAR(f.theta_deg[1], 45, 1e-12);
+  EXPECT_TRUE(std::isnan(f.theta_deg[2]));
+  EXPECT_NEAR(f.distance_change[0], std::sqrt(40.0) - 4, 1e-14);
+  EXPECT_NEAR(f.distance_change[1], (std::sqrt(40.0) - 4 + std::sqrt(8.0) - 4) / 2, 1e-14);
+  EXPECT_NEAR(f.distance_change[2], std::sqrt(8.0) - 4, 1e-14);
+  EXPECT_TRUE(std::isnan(f.distance_change[3])); // no initial neighbours
+}
+
+TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const double tilt : {0.0, 2.5}) {
+    Frame f;
+    f.resize(400);
+    Box box;
+    box.lo = {-5, -5, -5};
+    box.hi = {5, 5, 5};
+    box.xy = tilt;
+    box.xz = -tilt;
+    box.yz = tilt / 2;
+    box.periodic = {true, true, false};
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double s[3] = {u(rng), u(rng), u(rng)};
+      f.x[i] = box.lo[0] + 10 * s[0] + box.xy * s[1] + box.xz * s[2] + 30; // some far outside the cell
+      f.y[i] = box.lo[1] + 10 * s[1] + box.yz * s[2];
+      f.z[i] = box.lo[2] + 10 * s[2];
+      f.id[i] = static_cast<std::int64_t>(i);
+      f.radius[i] = 0.6;
+    }
+    f.box = box;
+    const double cutoff = 1.5;
+    const auto pairs = find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, &box, cutoff, 2);
+    std::size_t expected = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      for (std::size_t j = i + 1; j < f.size(); ++j) {
+        double d[3] = {f.x[j] - f.x[i], f.y[j] - f.y[i], f.z[j] - f.z[i]};
+        box.minimum_image(d[0], d[1], d[2]);
+        expected += std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) < cutoff;
+      }
+    EXPECT_EQ(pairs.size(), expected) << "tilt " << tilt;
+    EXPECT_GT(expected, 100u);
+    for (const Pair &p : pairs)
+      EXPECT_LT(p.i, p.j);
+  }
+}
+
+TEST(Neighbours, RejectsPeriodicBoxesNarrowerThanTwoCutoffs) {
+  Frame f = four_spheres();
+  Box box;
+  box.lo = {-1, -1, -1};
+  box.hi = {30, 2, 30};
+  box.periodic = {true, true, true};
+  EXPECT_EQ(error_of([&] {
+              find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, &box, 2, 1);
+            }),
+            "periodic box width 3 along y is not larger than twice the search cutoff 2");
+}
+
+TEST(Periodic, PairAcrossTheBoundaryAndWrappedDisplacement) {
+  // Two spheres of radius 1 at x = 0.5 and 9.5 in a 10-periodic box: 1 apart through the boundary.
+  Frame f;
+  f.resize(2);
+  f.id = {1, 2};
+  f.x = {0.5, 9.5};
+  f.y = {5, 5};
+  f.z = {5, 5};
+  f.radius = {1, 1};
+  Box box;
+  box.hi = {10, 10, 10};
+  box.periodic = {true, true, true};
+  f.box = box;
+  Frame g = f;
+  g.x = {9.75, 8.75}; // both moved by -0.75; the first one wrapped (no image flags, no xu)
+  g.unwrapped = false;
+  AnalysisOptions options;
+  options.volume = VolumeMethod::Box;
+  Analysis a(f, options);
+  ASSERT_EQ(a.pairs().size(), 1u);
+  const FrameMetrics m0 = analyse(a, f), m1 = analyse(a, g);
+  EXPECT_EQ(m0.coordination_mean, 1);
+  EXPECT_EQ(m1.coordination_mean, 1); // still 1 apart through the boundary
+  EXPECT_NEAR(m1.variance, 0, 1e-15);
+  // Centre (5,5,5): the first sphere moved away from it (180 deg), the second towards it (0 deg).
+  // Taken literally, the wrapped jump 0.5 -> 9.75 would give 0 deg for both.
+  EXPECT_NEAR(m1.theta_mean_deg, 90, 1e-12);
+  EXPECT_EQ(m1.densification, 0); // box volume
+}
+
+TEST(Volumes, GyrationAndHullOfAKnownCube) {
+  // The 8 corners of a cube of edge 2: G = diag(1,1,1), hull volume 8.
+  Frame f;
+  for (int k = 0; k < 8; ++k) {
+    f.x.push_back(k & 1 ? 1 : -1);
+    f.y.push_back(k & 2 ? 1 : -1);
+    f.z.push_back(k & 4 ? 1 : -1);
+  }
+  const Points p{f.x.data(), f.y.data(), f.z.data(), 8};
+  EXPECT_DOUBLE_EQ(gyration_determinant(p), 1);
+  EXPECT_NEAR(hull_volume(p), 8, 1e-12);
+  const Points flat{f.x.data(), f.y.data(), f.z.data(), 4}; // the z = -1 face
+  EXPECT_EQ(hull_volume(flat), 0);
+  EXPECT_NEAR(gyration_determinant(flat), 0, 1e-15);
+}
+
+TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
+  const Frame first = lattice_frame(30, 2, 1, 2);
+  Frame fewer = first;
+  fewer.source = "b.dump";
+  fewer.step = 7;
+  for (int k = 0; k < 12; ++k) { // drop ids 1..12
+    fewer.id.erase(fewer.id.begin());
+    fewer.x.erase(fewer.x.begin());
+    fewer.y.erase(fewer.y.begin());
+    fewer.z.erase(fewer.z.begin());
+    fewer.radius.erase(fewer.radius.begin());
+  }
+  Analysis strict(first, AnalysisOptions{});
+  EXPECT_EQ(
+      error_of([&] { analyse(strict, fewer); }),
+      "b.dump: step 7: 12 ids of the first frame are missing: 1 2 3 4 5 6 7 8 9 10 ... (--intersect drops "
+      "them)");
+  Frame renamed = first;
+  renamed.source = "c.dump";
+  renamed.id[4] = 99;
+  EXPECT_EQ(error_of([&] { analyse(strict, renamed); }),
+            "c.dump: step 0: 1 ids of the first frame are missing: 5 (--intersect drops them)");
+  Frame duplicate = first;
+  duplicate.id[4] = 1;
+  EXPECT_EQ(error_of([&] { analyse(strict, duplicate); }), ": step 0: duplicate id 1");
+  EXPECT_EQ(error_of([&] { Analysis bad(duplicate, AnalysisOptions{}); }), ": step 0: duplicate id 1");
+  Frame extra = first;
+  extra.id.push_back(77);
+  extra.x.push_back(0);
+  extra.y.push_back(0);
+  extra.z.push_back(0);
+  extra.radius.push_back(1);
+  EXPECT_EQ(error_of([&] { analyse(strict, extra); }),
+            ": step 0: 1 ids are not in the first frame: 77 (--intersect drops them)");
+
+  AnalysisOptions options;
+  options.intersect = true;
+  Analysis lenient(first, options);
+  EXPECT_EQ(analyse(lenient, fewer).n, 18u);
+  EXPECT_EQ(analyse(lenient, renamed).n, 29u);
+  EXPECT_EQ(analyse(lenient, extra).n, 30u);
+  // Shuffled order, same particles: exactly the same metrics as in dump order.
+  Frame shuffled = first;
+  std::reverse(shuffled.id.begin(), shuffled.id.end());
+  std::reverse(shuffled.x.begin(), shuffled.x.end());
+  std::reverse(shuffled.y.begin(), shuffled.y.end());
+  std::reverse(shuffled.z.begin(), shuffled.z.end());
+  const FrameMetrics a = analyse(strict, first), b = analyse(strict, shuffled);
+  EXPECT_EQ(a.variance, b.variance);
+  EXPECT_EQ(a.coordination_mean, b.coordination_mean);
+}
+
+TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
+  Frame empty;
+  empty.source = "e.dump";
+  EXPECT_EQ(error_of([&] { Analysis a(empty, AnalysisOptions{}); }),
+            "e.dump: step 0: the first frame has no particles");
+  Frame f = four_spheres();
+  f.source = "f.vtp";
+  AnalysisOptions options;
+  options.volume = VolumeMethod::Box;
+  EXPECT_EQ(error_of([&] { Analysis a(f, options); }),
+            "f.vtp: step 0: --volume box needs the box bounds, which this frame lacks");
+}
+
+} // namespace
+} // namespace sinter::test

@@ -1,0 +1,302 @@
+// The dump text reader: column mapping, unwrapping, gzip, skipped sections, and every error message.
+#include "dump_text.h"
+#include "parse_number.h"
+#include "series.h"
+#include "synthetic.h"
+#include "test_util.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+namespace sinter::test {
+namespace {
+
+const char *const kSmall = "ITEM: TIMESTEP\n"
+                           "100\n"
+                           "ITEM: NUMBER OF ATOMS\n"
+                           "2\n"
+                           "ITEM: BOX BOUNDS ff ff ff\n"
+                           "0 10\n"
+                           "0 10\n"
+                           "0 10\n"
+                           "ITEM: ATOMS id type x y z radius\n"
+                           "7 1 1.5 2.5 3.5 0.5\n"
+                           "3 2 4 5 6 0.25\n";
+
+TEST(ParseNumber, AgreesWithStrtodOnLiggghtsAndRoundTripFormats) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mantissa(-10, 10);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  const char *const formats[] = {"%g", "%.6g", "%.10g", "%.15g", "%.17g", "%.3e", "%.12f"};
+  for (int k = 0; k < 20000; ++k) {
+    char text[64];
+    std::snprintf(text, sizeof text, formats[k % 7], mantissa(rng) * std::pow(10.0, exponent(rng)));
+    double value = 0;
+    ASSERT_TRUE(parse_double(text, value)) << text;
+    EXPECT_EQ(value, std::strtod(text, nullptr)) << text; // bit-exact
+  }
+}
+
+TEST(ParseNumber, AcceptsPlainForms) {
+  double v = 0;
+  for (const auto &[text, expected] :
+       std::vector<std::pair<std::string, double>>{{"1", 1},
+                                                   {"-2.5", -2.5},
+                                                   {"+3", 3},
+                                                   {".5", 0.5},
+                                                   {"5.", 5},
+                                                   {"1e-05", 1e-5},
+                                                   {"2E+3", 2000},
+                                                   {"0.000123456789012345678901", 0.000123456789012345678901},
+                                                   {"12345678901234567890123", 1.2345678901234568e22}}) {
+    ASSERT_TRUE(parse_double(text, v)) << text;
+    EXPECT_EQ(v, expected) << text;
+  }
+}
+
+TEST(ParseNumber, RejectsNonNumbers) {
+  double v = 0;
+  for (const char *text :
+       {"", "-", ".", "e5", "1e", "1e+", "1.2.3", "1,5", "nan", "inf", "0x10", "1e999", "12a", " 1"})
+    EXPECT_FALSE(parse_double(text, v)) << text;
+}
+
+TEST(TextReader, ReadsOneFrameByColumnNames) {
+  const auto frames = read_text(kSmall);
+  ASSERT_EQ(frames.size(), 1u);
+  const Frame &f = frames[0];
+  EXPECT_EQ(f.step, 100);
+  EXPECT_EQ(f.source, "mem");
+  EXPECT_EQ(f.id, (std::vector<std::int64_t>{7, 3}));
+  EXPECT_EQ(f.type, (std::vector<int>{1, 2}));
+  EXPECT_EQ(f.x, (std::vector<double>{1.5, 4}));
+  EXPECT_EQ(f.y, (std::vector<double>{2.5, 5}));
+  EXPECT_EQ(f.z, (std::vector<double>{3.5, 6}));
+  EXPECT_EQ(f.radius, (std::vector<double>{0.5, 0.25}));
+  ASSERT_TRUE(f.box.has_value());
+  EXPECT_FALSE(f.box->any_periodic());
+  EXPECT_EQ(f.box->volume(), 1000);
+  EXPECT_TRUE(f.unwrapped);
+}
+
+TEST(TextReader, ShuffledColumnsUnknownColumnsAndDiameterGiveTheSameFrames) {
+  Frame f = lattice_frame(64, 2, 1, 3);
+  f.step = 5;
+  const auto reference = read_text(dump_text({f}, {"id", "type", "x", "y", "z", "radius"}));
+  const auto shuffled =
+      read_text(dump_text({f}, {"vx", "z", "diameter", "c_contacts", "y", "id", "fz", "x", "type"}));
+  ASSERT_EQ(reference.size(), 1u);
+  ASSERT_EQ(shuffled.size(), 1u);
+  expect_same_particles(reference[0], shuffled[0], 0);
+  expect_same_particles(reference[0], f, 0);
+}
+
+TEST(TextReader, UnwrapsWithImageFlagsInPeriodicBoxes) {
+  Frame f = lattice_frame(27, 2, 1, 4);
+  Box &box = *f.box;
+  box.periodic = {true, true, false};
+  box.lo = {-2, -2, -4};
+  box.hi = {2, 2, 4}; // particles stick out along x and y: wrapped and flagged in the dump
+  const auto flagged = read_text(dump_text({f}, {"id", "x", "y", "z", "ix", "iy", "iz", "radius"}));
+  const auto unwrapped = read_text(dump_text({f}, {"id", "xu", "yu", "zu", "radius"}));
+  const auto wrapped = read_text(dump_text({f}, {"id", "x", "y", "z", "radius"}));
+  expect_same_particles(flagged[0], f, 1e-14);
+  expect_same_particles(unwrapped[0], f, 0);
+  EXPECT_TRUE(flagged[0].unwrapped);
+  EXPECT_TRUE(unwrapped[0].unwrapped);
+  EXPECT_FALSE(wrapped[0].unwrapped);
+  int outside = 0;
+  for (double x : f.x)
+    outside += x < -2 || x >= 2;
+  EXPECT_GT(outside, 0); // the test really exercised the image flags
+}
+
+TEST(TextReader, UnwrapsTriclinicBoxesWithTilt) {
+  const std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
+                           "ITEM: BOX BOUNDS xy xz yz pp pp pp\n"
+                           // bounds and tilts: xlo_bound = xlo + min(0, xy, xz, xy + xz) with xy = 1,
+                           // xz = -1, yhi_bound = yhi + max(0, yz) with yz = 0.5 (LAMMPS convention)
+                           "-1 11 1\n"
+                           "0 10.5 -1\n"
+                           "0 10 0.5\n"
+                           "ITEM: ATOMS id x y z ix iy iz radius\n"
+                           "1 1 2 3 1 2 3 0.5\n";
+  const Frame f = read_text(text).at(0);
+  const Box &b = *f.box;
+  EXPECT_EQ(b.lo, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(b.hi, (std::array<double, 3>{10, 10, 10}));
+  EXPECT_EQ(b.xy, 1);
+  EXPECT_EQ(b.xz, -1);
+  EXPECT_EQ(b.yz, 0.5);
+  // x + ix*lx + iy*xy + iz*xz, y + iy*ly + iz*yz, z + iz*lz
+  EXPECT_DOUBLE_EQ(f.x[0], 1 + 10 + 2 - 3);
+  EXPECT_DOUBLE_EQ(f.y[0], 2 + 20 + 1.5);
+  EXPECT_DOUBLE_EQ(f.z[0], 3 + 30);
+  EXPECT_DOUBLE_EQ(b.volume(), 1000);
+}
+
+TEST(TextReader, SkipsUnknownSectionsAndReadsManyFramesAndOldBoxHeaders) {
+  const std::string text = std::string(kSmall) + "ITEM: TIMESTEP\n200\nITEM: UNITS\nsi\nITEM: TIME\n0.5\n"
+                                                 "ITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS\n0 1\n0 1\n0 1\n"
+                                                 "ITEM: ATOMS id xu yu zu diameter\r\n9 1 2 3 4\r\n\n\n";
+  const auto frames = read_text(text);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[1].step, 200);
+  EXPECT_EQ(frames[1].id, (std::vector<std::int64_t>{9}));
+  EXPECT_EQ(frames[1].radius, (std::vector<double>{2}));
+  EXPECT_TRUE(frames[1].type.empty());
+  EXPECT_FALSE(frames[1].box->any_periodic());
+}
+
+TEST(TextReader, ReadsGzipAndPlainFilesAlike) {
+  const auto dir = scratch_dir();
+  Frame f = lattice_frame(125, 2, 1, 6);
+  const std::string text =
+      dump_text({f, shrunk(f, 0.9, f.box->lo.data(), 10)}, {"id", "x", "y", "z", "radius"});
+  write_file(dir / "a.dump", text);
+  write_gzip(dir / "a.dump.gz", text);
+  const auto plain = read_text_file(dir / "a.dump");
+  const auto packed = read_text_file(dir / "a.dump.gz");
+  ASSERT_EQ(plain.size(), 2u);
+  ASSERT_EQ(packed.size(), 2u);
+  for (int k = 0; k < 2; ++k)
+    expect_same_particles(plain[k], packed[k], 0);
+}
+
+TEST(TextReader, ReadsLinesLongerThanTheBufferAndHugeFramesInPieces) {
+  // 200000 atoms (more than one buffer fill) with a long stand-in column list.
+  Frame f = lattice_frame(200000, 2, 1, 8);
+  std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
+  const auto frames = read_text(dump_text({f}, columns));
+  expect_same_particles(frames.at(0), f, 0);
+  const std::string long_line = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z radius" +
+                                std::string(5 << 20, ' ') + "\n1 0 0 0 1\n";
+  EXPECT_EQ(read_text(long_line).at(0).radius[0], 1);
+}
+
+struct BadInput {
+  const char *text;
+  const char *message;
+};
+
+// Names the cases in test listings (and in ctest) after their message.
+void PrintTo(const BadInput &input, std::ostream *out) {
+  std::string name;
+  for (const char *c = input.message; *c != '\0' && name.size() < 60; ++c)
+    name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+  *out << name;
+}
+
+class TextReaderErrors : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(TextReaderErrors, NameFileLineProblemAndText) {
+  EXPECT_EQ(error_of([&] { read_text(GetParam().text); }), GetParam().message);
+}
+
+#define HEAD "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n0 1\n"
+INSTANTIATE_TEST_SUITE_P(
+    AllPaths, TextReaderErrors,
+    ::testing::Values(
+        BadInput{"garbage\n", "mem:1: expected 'ITEM: TIMESTEP' at the start of a frame: 'garbage'"},
+        BadInput{"ITEM: TIMESTEP\nabc\n",
+                 "mem:2: expected a non-negative integer after ITEM: TIMESTEP: 'abc'"},
+        BadInput{"ITEM: TIMESTEP\n", "mem:1: unexpected end of file after ITEM: TIMESTEP: ''"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n-3\n",
+                 "mem:4: expected a non-negative integer after ITEM: NUMBER OF ATOMS: '-3'"},
+        BadInput{"ITEM: TIMESTEP\n0\n5\n", "mem:3: expected an 'ITEM:' line: '5'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp\n0 1\n",
+                 "mem:3: expected three boundary flags such as 'pp pp ff': 'pp pp'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff ff\n",
+                 "mem:3: unexpected text after the boundary flags: 'pp pp ff ff'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy pp pp pp\n",
+                 "mem:3: expected 'xy xz yz' in triclinic box bounds: 'xy pp pp pp'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 x\n",
+                 "mem:5: expected 'lo hi' numbers: '0 x'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy xz yz pp pp ff\n0 1\n",
+                 "mem:4: expected 'lo hi tilt' numbers: '0 1'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1 2\n",
+                 "mem:4: unexpected text after the box bounds: '0 1 2'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n",
+                 "mem:5: unexpected end of file in ITEM: BOX BOUNDS: ''"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n1 1\n0 1\n",
+                 "mem:5: expected lo < hi: '1 1'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy xz yz pp pp ff\n0 1 5\n0 1 0\n0 1 0\n",
+                 "mem:6: tilt factors larger than the box: 'xy xz yz pp pp ff'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: ATOMS id x y z radius\n",
+                 "mem:3: ITEM: ATOMS before ITEM: NUMBER OF ATOMS: 'ITEM: ATOMS id x y z radius'"},
+        BadInput{HEAD "ITEM: ATOMS type x y z radius\n",
+                 "mem:9: no 'id' column: 'ITEM: ATOMS type x y z radius'"},
+        BadInput{HEAD "ITEM: ATOMS id x z radius\n",
+                 "mem:9: no 'y' or 'yu' column: 'ITEM: ATOMS id x z radius'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z\n",
+                 "mem:9: no 'radius' or 'diameter' column: 'ITEM: ATOMS id x y z'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z x radius\n",
+                 "mem:9: duplicate column 'x': 'ITEM: ATOMS id x y z x radius'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\n2 0 0\n",
+                 "mem:11: expected 5 columns, found 3: '2 0 0'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1 7\n",
+                 "mem:10: more than 5 columns: '1 0 0 0 1 7'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0x 0 1\n",
+                 "mem:10: bad value '0x' in column 3: '1 0 0x 0 1'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1.5 0 0 0 1\n",
+                 "mem:10: bad value '1.5' in column 1: '1.5 0 0 0 1'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 -1\n",
+                 "mem:10: bad value '-1' in column 5: '1 0 0 0 -1'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 nan 1\n",
+                 "mem:10: bad value 'nan' in column 4: '1 0 0 nan 1'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\n",
+                 "mem:10: unexpected end of file: ITEM: ATOMS announced 2 atoms, found 1: ''"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\nITEM: TIMESTEP\n",
+                 "mem:11: ITEM: ATOMS announced 2 atoms, found 1: 'ITEM: TIMESTEP'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z ix radius\n1 0 0 0 1 1\n",
+                 "mem:5: image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS: 'ITEM: ATOMS id x y "
+                 "z ix radius'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n",
+                 "mem:4: unexpected end of file before ITEM: ATOMS: ''"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: TIMESTEP\n",
+                 "mem:3: ITEM: TIMESTEP before the ITEM: ATOMS of the previous frame: 'ITEM: TIMESTEP'"}));
+#undef HEAD
+
+TEST(TextReader, ShortensVeryLongOffendingText) {
+  const std::string message = error_of([] { read_text(std::string(500, 'a') + "\n"); });
+  EXPECT_EQ(message,
+            "mem:1: expected 'ITEM: TIMESTEP' at the start of a frame: '" + std::string(120, 'a') + "...'");
+}
+
+TEST(TextReader, ReportsMissingAndCorruptFiles) {
+  const auto dir = scratch_dir();
+  EXPECT_EQ(error_of([&] { read_text_file(dir / "none.dump"); }),
+            (dir / "none.dump").string() + ": cannot open: No such file or directory");
+  Frame f = lattice_frame(3000, 2, 1, 6);
+  std::string packed;
+  write_gzip(dir / "full.gz", dump_text({f}, {"id", "x", "y", "z", "radius"}));
+  packed = read_file(dir / "full.gz");
+  write_file(dir / "cut.gz", packed.substr(0, packed.size() / 2));
+  EXPECT_EQ(error_of([&] { read_text_file(dir / "cut.gz"); }),
+            (dir / "cut.gz").string() + ": read error: unexpected end of file");
+}
+
+TEST(Series, ReadsFilesInTurnAndRejectsStepsGoingBack) {
+  const auto dir = scratch_dir();
+  Frame f = lattice_frame(8, 2, 1, 6);
+  const std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
+  f.step = 10;
+  write_file(dir / "a.dump", dump_text({f, shrunk(f, 1, f.box->lo.data(), 20)}, columns));
+  f.step = 30;
+  write_file(dir / "b.dump", dump_text({f}, columns));
+  FrameSeries series({(dir / "a.dump").string(), (dir / "b.dump").string(), (dir / "a.dump").string()});
+  Frame g;
+  std::vector<std::int64_t> steps;
+  const std::string message = error_of([&] {
+    while (series.next(g))
+      steps.push_back(g.step);
+  });
+  EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20, 30}));
+  EXPECT_EQ(message,
+            (dir / "a.dump").string() + ": step 10 comes after step 30; give the dumps in step order");
+}
+
+} // namespace
+} // namespace sinter::test

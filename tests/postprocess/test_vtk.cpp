@@ -1,0 +1,249 @@
+// The VTK reader agrees with the text reader; the VTK writer's files read back; real LIGGGHTS output.
+#include "analysis.h"
+#include "dump_text.h"
+#include "dump_vtk.h"
+#include "synthetic.h"
+#include "test_util.h"
+#include "vtk_output.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLRectilinearGridWriter.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace sinter::test {
+namespace {
+
+const std::string kData = SINTER_TEST_DATA;
+
+// Writes the frame the way LIGGGHTS' dump custom/vtk does: points plus id, type, radius point arrays.
+void write_vtk(const Frame &f, const std::string &path, const char *radius_name = "radius") {
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    points->InsertNextPoint(f.x[i], f.y[i], f.z[i]);
+  data->SetPoints(points);
+  vtkNew<vtkIntArray> id, type;
+  vtkNew<vtkDoubleArray> radius;
+  id->SetName("id");
+  type->SetName("type");
+  radius->SetName(radius_name);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    id->InsertNextValue(static_cast<int>(f.id[i]));
+    type->InsertNextValue(f.type[i]);
+    radius->InsertNextValue(radius_name == std::string("diameter") ? 2 * f.radius[i] : f.radius[i]);
+  }
+  data->GetPointData()->AddArray(id);
+  data->GetPointData()->AddArray(type);
+  data->GetPointData()->AddArray(radius);
+  if (path.substr(path.size() - 4) == ".vtk") {
+    vtkNew<vtkPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->SetFileTypeToBinary();
+    writer->Write();
+  } else {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->Write();
+  }
+}
+
+TEST(VtkReader, AgreesWithTheTextReaderOnTheSameFrames) {
+  const auto dir = scratch_dir();
+  Frame f = lattice_frame(300, 2, 1.1, 21);
+  f.box.reset();
+  f.step = 2500;
+  write_file(dir / "run.dump", dump_text({f}, {"id", "type", "x", "y", "z", "radius"}));
+  const Frame text = read_text_file(dir / "run.dump").at(0);
+  for (const char *name : {"run_2500.vtp", "run_2500.vtk"}) {
+    write_vtk(f, (dir / name).string());
+    Frame v;
+    read_vtk_frame((dir / name).string(), v);
+    EXPECT_EQ(v.step, 2500) << name;
+    EXPECT_FALSE(v.box.has_value());
+    expect_same_particles(v, text, 0);
+  }
+  write_vtk(f, (dir / "d7.vtp").string(), "diameter");
+  Frame v;
+  read_vtk_frame((dir / "d7.vtp").string(), v);
+  EXPECT_EQ(v.step, 7);
+  expect_same_particles(v, text, 1e-15);
+}
+
+TEST(VtkReader, ErrorsNameTheFile) {
+  const auto dir = scratch_dir();
+  Frame f = lattice_frame(8, 2, 1, 21);
+  const std::string none = (dir / "missing_1.vtp").string();
+  EXPECT_EQ(error_of([&] {
+              Frame g;
+              read_vtk_frame(none, g);
+            }),
+            none + ": cannot open");
+  const std::string no_radius = (dir / "r_1.vtp").string();
+  write_vtk(f, no_radius, "mass");
+  EXPECT_EQ(error_of([&] {
+              Frame g;
+              read_vtk_frame(no_radius, g);
+            }),
+            no_radius + ": no point array 'radius' or 'diameter'");
+  const std::string no_step = (dir / "frame.vtp").string();
+  write_vtk(f, no_step);
+  EXPECT_EQ(error_of([&] {
+              Frame g;
+              read_vtk_frame(no_step, g);
+            }),
+            no_step + ": no step number in the file name (LIGGGHTS writes it for '*')");
+  const std::string garbage = (dir / "bad_3.vtp").string();
+  write_file(garbage, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece NumberOf");
+  EXPECT_NE(error_of([&] {
+              Frame g;
+              read_vtk_frame(garbage, g);
+            }).find(garbage + ": "),
+            std::string::npos);
+  const std::string legacy_garbage = (dir / "bad_4.vtk").string();
+  write_file(legacy_garbage, "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n1 2\n");
+  EXPECT_NE(error_of([&] {
+              Frame g;
+              read_vtk_frame(legacy_garbage, g);
+            }).find(legacy_garbage + ": "),
+            std::string::npos);
+  // LIGGGHTS writes the box as a rectilinear grid next to the frames: not a frame.
+  const std::string box = (dir / "run_boundingBox_0.vtr").string();
+  vtkNew<vtkRectilinearGrid> grid;
+  grid->SetDimensions(2, 2, 2);
+  vtkNew<vtkDoubleArray> c;
+  c->InsertNextValue(0);
+  c->InsertNextValue(1);
+  grid->SetXCoordinates(c);
+  grid->SetYCoordinates(c);
+  grid->SetZCoordinates(c);
+  vtkNew<vtkXMLRectilinearGridWriter> writer;
+  writer->SetFileName(box.c_str());
+  writer->SetInputData(grid);
+  writer->Write();
+  const std::string renamed = (dir / "run_boundingBox_0.vtp").string();
+  std::filesystem::rename(box, renamed);
+  EXPECT_EQ(
+      error_of([&] {
+        Frame g;
+        read_vtk_frame(renamed, g);
+      }),
+      renamed +
+          ": not a VTK point data set (vtkRectilinearGrid); LIGGGHTS bounding-box files are not frames");
+}
+
+TEST(RealLiggghts, TextDumpCoordinationEqualsLiggghtsContactAtom) {
+  // The dump's c_contacts column is LIGGGHTS' compute contact/atom: overlapping neighbours.
+  const std::string path = kData + "/liggghts_periodic.dump";
+  const auto frames = read_text_file(path);
+  ASSERT_EQ(frames.size(), 4u);
+  std::ifstream in(path);
+  std::vector<double> liggghts;
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      double sum = 0;
+      for (std::size_t i = 0; i < 125; ++i) {
+        std::getline(in, line);
+        line = line.substr(0, line.find_last_not_of(' ') + 1); // LIGGGHTS ends lines with a space
+        sum += std::stod(line.substr(line.find_last_of(' ') + 1));
+      }
+      liggghts.push_back(sum / 125);
+    }
+  ASSERT_EQ(liggghts.size(), 4u);
+  EXPECT_TRUE(frames[0].box->all_periodic());
+  AnalysisOptions options;
+  options.volume = VolumeMethod::Box;
+  Analysis a(frames[0], options);
+  StepTimes times;
+  int crossed = 0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const FrameMetrics m = a.analyse(frames[k], nullptr, times);
+    EXPECT_NEAR(m.coordination_mean, liggghts[k], 1e-12) << "step " << m.step;
+    EXPECT_EQ(m.densification, 0); // fixed periodic box
+    for (std::size_t i = 0; i < frames[k].size(); ++i)
+      crossed += frames[k].x[i] < frames[k].box->lo[0] || frames[k].x[i] >= frames[k].box->hi[0];
+  }
+  EXPECT_GT(crossed, 0); // image flags were used
+}
+
+TEST(RealLiggghts, VtpFramesHoldTheTextDumpsWrappedPositions) {
+  const auto frames = read_text_file(kData + "/liggghts_periodic.dump");
+  for (const auto &[index, name] :
+       {std::pair{0, "liggghts_periodic_0.vtp"}, {3, "liggghts_periodic_1500.vtp"}}) {
+    Frame v;
+    read_vtk_frame(kData + "/" + name, v);
+    Frame wrapped = frames[index];
+    const Box &b = *wrapped.box;
+    for (std::size_t i = 0; i < wrapped.size(); ++i) {
+      wrapped.x[i] -= std::floor((wrapped.x[i] - b.lo[0]) / b.length(0)) * b.length(0);
+      wrapped.y[i] -= std::floor((wrapped.y[i] - b.lo[1]) / b.length(1)) * b.length(1);
+      wrapped.z[i] -= std::floor((wrapped.z[i] - b.lo[2]) / b.length(2)) * b.length(2);
+    }
+    EXPECT_EQ(v.step, wrapped.step);
+    // The text has 6 significant digits (+-5e-9 m at 2e-3 m), the .vtp Float32 points (+-1.2e-10 m); the
+    // .vtp is in LIGGGHTS' internal order.
+    expect_same_particles(sorted_by_id(v), wrapped, 5.2e-9);
+  }
+}
+
+TEST(VtkWriter, FramesAndCollectionReadBack) {
+  const auto dir = scratch_dir();
+  const Frame first = lattice_frame(64, 1.9, 1, 5);
+  const double centre[3] = {0, 0, 0};
+  const Frame later = shrunk(first, 0.95, centre, 40);
+  AnalysisOptions options;
+  options.particle_fields = true;
+  Analysis a(first, options);
+  VtkSeriesWriter writer((dir / "out").string());
+  ParticleFields fields;
+  StepTimes times;
+  for (const Frame *f : {&first, &later}) {
+    a.analyse(*f, &fields, times);
+    writer.write(f->step, 0.5 * static_cast<double>(f->step), fields);
+  }
+  writer.finish();
+  const std::string pvd = read_file(dir / "out/sinter.pvd");
+  EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"sinter_0.vtp\"/>"), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("<DataSet timestep=\"20\" part=\"0\" file=\"sinter_40.vtp\"/>"), std::string::npos)
+      << pvd;
+
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir / "out/sinter_40.vtp").c_str());
+  reader->Update();
+  vtkPolyData *data = reader->GetOutput();
+  ASSERT_EQ(data->GetNumberOfPoints(), 64);
+  EXPECT_EQ(data->GetNumberOfVerts(), 64);
+  for (const char *name :
+       {"id", "type", "radius", "coordination", "displacement", "theta_deg", "distance_change"})
+    EXPECT_NE(data->GetPointData()->GetArray(name), nullptr) << name;
+  vtkDataArray *coordination = data->GetPointData()->GetArray("coordination");
+  vtkDataArray *displacement = data->GetPointData()->GetArray("displacement");
+  for (vtkIdType k = 0; k < 64; ++k) {
+    EXPECT_EQ(coordination->GetTuple1(k), fields.coordination[k]);
+    EXPECT_EQ(displacement->GetComponent(k, 0), fields.displacement[3 * k]);
+    EXPECT_EQ(data->GetPoint(k)[0], later.x[k]);
+  }
+  // And the VTK reader takes sinter-post's own output as input.
+  Frame again;
+  read_vtk_frame((dir / "out/sinter_40.vtp").string(), again);
+  expect_same_particles(again, later, 0);
+}
+
+} // namespace
+} // namespace sinter::test
