@@ -20,6 +20,22 @@ two_sphere_test(implicit_unequal_850C radius1 22e-6 radius2 40e-6 temperature 11
 two_sphere_test(implicit_paper_beta_dt radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator implicit)
 two_sphere_test(sliding_decay_implicit radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e18 dt 0.002 eta 1 h0 0.05 tend 10 ut0 1e-8 integrator implicit)
 two_sphere_test(sliding_decay_explicit radius1 22e-6 radius2 30e-6 temperature 1323.15 beta 1e18 dt 0.002 eta 0.5 h0 0.05 tend 12 ut0 1e-8 integrator explicit)
+# A heating schedule: variable sinteringTemperature rising 850 -> 1050 C, against the exact solution in
+# the reduced time; and a constant schedule gives exactly the run with the constant property.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overrides/ramp.in
+     "unfix sinterTemperature\nvariable sinteringTemperature equal \${temperature}+\${ramp}*step*\${dt}\n")
+two_sphere_test(schedule_ramp_850_to_1050C radius1 22e-6 radius2 22e-6 temperature 1123.15 ramp 0.002 beta 1 dt 10 eta 0
+                h0 0.01 tend 1e5 integrator implicit overrides ${CMAKE_CURRENT_BINARY_DIR}/overrides/ramp.in)
+set(SAME ${CMAKE_CURRENT_SOURCE_DIR}/same_csv.sh)
+add_test(NAME two_spheres.schedule_constant_equals_property
+         COMMAND ${SAME} ${WORK}/schedule_constant 0 $<TARGET_FILE:liggghts-sinter> ${CASES} tend 1e4
+                 -- tend 1e4 ramp 0 overrides ${CMAKE_CURRENT_BINARY_DIR}/overrides/ramp.in)
+# i-j symmetry: exchanging the two spheres' radii (and masses) leaves h(t) unchanged.
+add_test(NAME two_spheres.symmetry_swapped_radii
+         COMMAND ${SAME} ${WORK}/symmetry 1e-9 $<TARGET_FILE:liggghts-sinter> ${CASES} radius1 22e-6 radius2 40e-6 eta 0.4 tend 1e5
+                 -- radius1 40e-6 radius2 22e-6 eta 0.4 tend 1e5)
+set_tests_properties(two_spheres.schedule_constant_equals_property two_spheres.symmetry_swapped_radii PROPERTIES LABELS liggghts)
+
 # A sphere on a primitive and on a mesh wall: the same law with R* = 2 R, meff = m.
 foreach(wall primitive mesh)
   foreach(dashpot on off)

@@ -12,6 +12,8 @@
 // decays as du/dt = -(eta c_t / m_t) u (Eq. 2b), m_t the sliding-mode mass of sintering_law.h:
 // ln(u/u0) = -integral of eta c_t(h(t)) / m_t dt, to 1 % of the integral (trapezoid rule over the
 // rows; the implicit kick adds a relative error of about k dt / 2, the explicit one about the same).
+// With --ramp (K/s) the temperature rises linearly (a heating schedule) and the exact solution is
+// taken in the reduced time s = integral dt / tau(T(t)), in which it does not depend on T.
 // Exit status 0 when every row is within its tolerance and the last row's tolerance is below
 // --max-final-tolerance (so that the comparison means something), 1 otherwise.
 #include <cmath>
@@ -97,7 +99,7 @@ int main(int argc, char **argv) {
   std::map<std::string, double> opt{
       {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},      {"beta", 1.0}, {"dt", 1.0},
       {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},  {"ut0", 0.0},
-      {"wall", 0.0}};
+      {"wall", 0.0},      {"ramp", 0.0}};
   std::string csv, slip;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = std::string(argv[k]).substr(2);
@@ -118,17 +120,35 @@ int main(int argc, char **argv) {
   // --wall 1: sphere 1 on a flat wall, R* = 2 R1 and meff = m1 (the limit R2 -> infinity).
   const bool wall = opt["wall"] != 0.0;
   const double rstar = wall ? wallEquivalentRadius(r1) : equivalentRadius(r1, r2);
-  const double delta_b = diffusionParameter(copper, opt["temperature"]);
-  const Coefficients c = makeCoefficients(copper, opt["temperature"]);
+  // --ramp K/s: the heating schedule T(t) = temperature + ramp t (variable sinteringTemperature).
+  const double t0 = opt["temperature"], ramp = opt["ramp"];
+  auto temperatureAt = [&](double t) { return t0 + ramp * t; };
+  const double delta_b = diffusionParameter(copper, t0);
+  const Coefficients c = makeCoefficients(copper, t0);
+  // Reduced time s(t) = integral of dt / tau(T(t)) (Simpson's rule, 64 panels per interval): the exact
+  // solution in s does not depend on T, so h(t) = h_exact(s(t)).
+  auto reducedTimeIncrement = [&](double ta, double tb) {
+    const int panels = 64;
+    const double width = (tb - ta) / panels;
+    double sum = 0.0;
+    for (int k = 0; k <= panels; ++k) {
+      const double weight = (k == 0 || k == panels) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+      const double delta = diffusionParameter(copper, temperatureAt(ta + k * width));
+      sum += weight / exact::timeUnit(rstar, delta, copper.surfaceEnergy);
+    }
+    return sum * width / 3.0;
+  };
   const double h0 = opt["h0"] * rstar;
   const double dt = opt["dt"];
   const double mass1 = opt["beta"] * opt["density"] * 4.0 / 3.0 * kPi * r1 * r1 * r1;
   const double mass2 = opt["beta"] * opt["density"] * 4.0 / 3.0 * kPi * r2 * r2 * r2;
   const double meff = wall ? mass1 : mass1 * mass2 / (mass1 + mass2);
-  auto rate = [&](double h) {
-    const double a = neckRadius(c, rstar, h);
-    return sinteringForce(c, rstar, a) / normalDashpot(c, a);
+  auto rateAt = [&](double h, double temperature) {
+    const Coefficients ct = makeCoefficients(copper, temperature);
+    const double a = neckRadius(ct, rstar, h);
+    return sinteringForce(ct, rstar, a) / normalDashpot(ct, a);
   };
+  auto rate = [&](double h) { return rateAt(h, t0); };
   const double inertial_delay = 2.0 * meff / normalDashpot(c, neckRadius(c, rstar, h0));
 
   const std::vector<Row> rows = readCsv(csv);
@@ -151,11 +171,15 @@ int main(int argc, char **argv) {
                : 1;
   double worst_ratio = 0.0, worst_error = 0.0, final_tolerance = 0.0;
   int failures = 0;
+  double reduced_time = 0.0, t_previous = 0.0;
+  const double x0 = std::sqrt(2.0 * h0 / rstar);
   for (const Row &r : rows) {
-    const double h_exact =
-        exact::overlap(h0, r.t, rstar, delta_b, copper.surfaceEnergy, copper.dihedralAngle);
-    const double f = rate(h_exact);
-    const double offset = 0.5 * dt * std::log(rate(h0) / f) + dt + inertial_delay;
+    reduced_time += reducedTimeIncrement(t_previous, r.t);
+    t_previous = r.t;
+    const double x = exact::neckRatio(x0, reduced_time, copper.dihedralAngle);
+    const double h_exact = 0.5 * x * x * rstar;
+    const double f = rateAt(h_exact, temperatureAt(r.t));
+    const double offset = 0.5 * dt * std::log(rate(h0) / rate(h_exact)) + dt + inertial_delay;
     const double tolerance = 2.0 * offset * f / h_exact + 1e-9;
     const double error = std::fabs(r.h - h_exact) / h_exact;
     const double neck_error = std::fabs(r.a - std::sqrt(2.0 * rstar * r.h)) / r.a;
