@@ -1,0 +1,9 @@
+# Case tests: a reduced System-1 case (150 spheres) packed and sintered end to end (tests/cases/reduced_case.sh).
+set(_post "")
+if(TARGET sinter-post)
+  set(_post $<TARGET_FILE:sinter-post>)
+endif()
+add_test(NAME cases_reduced_system1
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reduced_case.sh $<TARGET_FILE:liggghts-sinter>
+          ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/reduced_system1 ${_post})
+set_tests_properties(cases_reduced_system1 PROPERTIES LABELS cases TIMEOUT 300)
