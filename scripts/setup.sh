@@ -10,6 +10,7 @@ packages=(
   clang libclang-rt-14-dev libgtest-dev
   gnuplot-nox
   xvfb xauth
+  paraview
 )
 
 missing=()

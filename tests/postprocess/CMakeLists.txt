@@ -26,3 +26,14 @@ target_compile_options(sinter-post-replay PRIVATE ${SINTER_WARNINGS})
 add_test(NAME postprocess.fuzz_corpus_replay
          COMMAND sinter-post-replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus)
 set_tests_properties(postprocess.fuzz_corpus_replay PROPERTIES LABELS postprocess)
+
+get_filename_component(SINTER_POST_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/../../postprocess ABSOLUTE)
+foreach(picture plot render)
+  add_test(NAME postprocess.pictures_${picture}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_pictures.sh ${picture} $<TARGET_FILE:sinter-post>
+                   $<TARGET_FILE:sinter-post-gen> ${SINTER_POST_SCRIPTS}
+                   ${CMAKE_CURRENT_BINARY_DIR}/pictures_${picture})
+  # RESOURCE_LOCK: concurrent `xvfb-run -a` calls can race for the same display number.
+  set_tests_properties(postprocess.pictures_${picture} PROPERTIES LABELS postprocess SKIP_RETURN_CODE 77
+                                                                  TIMEOUT 120 RESOURCE_LOCK xvfb)
+endforeach()

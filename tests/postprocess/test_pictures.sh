@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Pictures: postprocess/plot turns CSVs into the four PNG figures; postprocess/render draws a .vtp frame.
+#   test_pictures.sh plot|render SINTER_POST SINTER_POST_GEN POSTPROCESS_DIR WORK_DIR
+# Exit 77 (ctest: skipped) when the renderer's ParaView Python modules are not installed.
+set -euo pipefail
+what=$1 post=$2 gen=$3 scripts=$4 work=$5
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+
+# A valid PNG: the 8-byte signature, an IHDR chunk with nonzero width and height, more than 2 kB.
+check_png() {
+  local file=$1 signature width height
+  [[ -s $file ]] || { echo "FAIL: $file missing or empty"; exit 1; }
+  signature=$(od -An -tx1 -N8 "$file" | tr -d ' \n')
+  [[ $signature == 89504e470d0a1a0a ]] || { echo "FAIL: $file is not a PNG (signature $signature)"; exit 1; }
+  [[ $(od -An -c -j12 -N4 "$file" | tr -d ' \n') == IHDR ]] || { echo "FAIL: $file has no IHDR"; exit 1; }
+  width=$(od -An -tu1 -j16 -N4 "$file" | awk '{print $1*16777216 + $2*65536 + $3*256 + $4}')
+  height=$(od -An -tu1 -j20 -N4 "$file" | awk '{print $1*16777216 + $2*65536 + $3*256 + $4}')
+  ((width > 0 && height > 0)) || { echo "FAIL: $file is ${width}x$height"; exit 1; }
+  (($(stat -c %s "$file") > 2048)) || { echo "FAIL: $file is suspiciously small"; exit 1; }
+  echo "ok: $file ${width}x$height, $(stat -c %s "$file") bytes"
+}
+
+"$gen" 1000 6 slow.dump 0.99
+case $what in
+  plot)
+    "$gen" 1000 6 fast.dump 0.97
+    "$post" slow.dump --csv slow.csv --dt 1e-3
+    "$post" fast.dump --csv fast.csv --dt 1e-3
+    "$scripts/plot" -o figures "shrink 1 %=slow.csv" fast.csv
+    for f in variance_vs_densification theta_vs_densification densification_vs_time variance_vs_time; do
+      check_png "figures/$f.png"
+    done
+    # errors: a file that is not a sinter-post CSV
+    echo "a,b" > other.csv
+    if "$scripts/plot" -o figures other.csv 2> err.txt; then echo "FAIL: plot accepted other.csv"; exit 1; fi
+    grep -q "not a sinter-post CSV" err.txt || { echo "FAIL: message: $(cat err.txt)"; exit 1; }
+    ;;
+  render)
+    prefix=${SINTER_PARAVIEW:-/opt/sinter-paraview}
+    if ! command -v pvbatch > /dev/null || [[ ! -d $prefix/usr/lib/python3/dist-packages/paraview ]]; then
+      echo "skipped: ParaView Python modules missing, run scripts/install-paraview.sh"
+      exit 77
+    fi
+    "$post" slow.dump --vtk frames --csv /dev/null
+    grep -q 'file="sinter_5000.vtp"' frames/sinter.pvd || { echo "FAIL: pvd lacks the last frame"; exit 1; }
+    "$scripts/render" frames/sinter_5000.vtp frame.png --size 640x480
+    check_png frame.png
+    "$scripts/render" frames/sinter_5000.vtp theta.png --array theta_deg --size 320x240
+    check_png theta.png
+    ;;
+esac
