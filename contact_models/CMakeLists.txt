@@ -9,7 +9,7 @@ set(LIGGGHTS_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated/liggghts)
 liggghts_generate_style_headers(${LIGGGHTS_INCLUDE_DIR} ${LIGGGHTS_GENERATED_DIR})
 
 # The law without LIGGGHTS types, unit-tested on its own (tests/law).
-add_library(sintering_law STATIC sintering_law.cpp sintering_parameters.cpp)
+add_library(sintering_law STATIC sintering_law.cpp sintering_parameters.cpp quasi_static_solver.cpp)
 target_include_directories(sintering_law PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sintering_law PRIVATE ${SINTER_WARNINGS})
 

@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-add_executable(test_sintering_law test_sintering_law.cpp)
+add_executable(test_sintering_law test_sintering_law.cpp test_quasi_static_solver.cpp)
 target_link_libraries(test_sintering_law PRIVATE sintering_law GTest::gtest_main)
 target_compile_options(test_sintering_law PRIVATE ${SINTER_WARNINGS})
 include(GoogleTest)
