@@ -115,7 +115,8 @@ int run(int argc, char **argv) {
   const std::map<std::string, VolumeMethod> methods{
       {"gyration", VolumeMethod::Gyration}, {"hull", VolumeMethod::Hull}, {"box", VolumeMethod::Box}};
   app.add_option("--volume", volume, "how V is measured: gyration, hull or box (default: see above)")
-      ->transform(CLI::CheckedTransformer(methods));
+      ->transform(CLI::CheckedTransformer(methods).description(""))
+      ->type_name("METHOD");
   app.add_option("--cutoff", options.cutoff_factor, "neighbour cutoff in mean radii (default 3)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");

@@ -37,3 +37,39 @@ foreach(picture plot render)
   set_tests_properties(postprocess.pictures_${picture} PROPERTIES LABELS postprocess SKIP_RETURN_CODE 77
                                                                   TIMEOUT 120 RESOURCE_LOCK xvfb)
 endforeach()
+
+# Command-line behaviour: CSV layout, defaults, error messages and exit status.
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${out})
+function(cli_test name args)
+  add_test(NAME postprocess.cli_${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sinter-post> "-DARGS=${args}" ${ARGN}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set_tests_properties(postprocess.cli_${name} PROPERTIES LABELS postprocess)
+endfunction()
+# Rows: step 0 has no theta (nobody moved); time = step * dt; box volume by default (periodic box).
+cli_test(csv_columns "${data}/liggghts_periodic.dump|--csv|${out}/real.csv|--dt|2e-6" -DFILE=${out}/real.csv
+         "-DFILE_REGEX=^step,time,n,densification,variance,theta_mean_deg,coordination_mean\n0,0,125,0,[0-9.e-]+,,4\\.8\n500,0\\.001[0-9]*,125,0,[0-9.e-]+,[0-9.e-]+,4\\.496\n1000,[^\n]*\n1500,[^\n]*,2\\.064\n$")
+# (simple.dump's centres are coplanar: no gyration volume, empty densification)
+cli_test(csv_to_stdout_without_dt "${corpus}/simple.dump" "-DSTDOUT=^step,time,[^\n]*\n0,,3,,[^\n]*\n10,,3,,")
+cli_test(help "--help" "-DSTDOUT=box +volume of the simulation box.*--volume METHOD +how V is measured")
+cli_test(truncated "${corpus}/truncated.dump" -DFAIL=1
+         "-DSTDERR=^[^\n]*truncated.dump:11: unexpected end of file: ITEM: ATOMS announced 3 atoms, found 2: ''\n$")
+cli_test(bad_number "${corpus}/bad_number.dump" -DFAIL=1
+         "-DSTDERR=bad_number.dump:6: bad value '1e999' in column 2: '1 1e999 0 0 1'")
+cli_test(new_ids "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump" -DFAIL=1
+         "-DSTDERR=liggghts_periodic.dump: step 0: 105 ids are not in the first frame: 21 22 23 24 25 26 27 28 29 30 ... \\(--intersect drops them\\)")
+cli_test(missing_ids "${data}/liggghts_periodic.dump|${corpus}/liggghts_head.dump|--csv|-" -DFAIL=1
+         "-DSTDERR=liggghts_head.dump: step 0 comes after step 1500")
+cli_test(intersect "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump|--intersect"
+         "-DSTDOUT=\n0,,20,0,[^\n]*\n0,,20,[^\n]*\n500,,20,[^\n]*\n1000,,20,[^\n]*\n1500,,20,")
+cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 "-DSTDERR=--volume: Check cube value in {")
+cli_test(volume_box_without_box "${data}/liggghts_periodic_0.vtp|--volume|box" -DFAIL=1
+         "-DSTDERR=liggghts_periodic_0.vtp: step 0: --volume box needs the box bounds, which this frame lacks")
+cli_test(no_such_file "${out}/none.dump" -DFAIL=1 "-DSTDERR=File does not exist")
+cli_test(timing "${corpus}/simple.dump|--timing|--csv|${out}/t.csv"
+         "-DSTDERR=timing: 2 frames, 3 particles.*read\\+parse.*coordination.*analysis \\(sum of steps\\)")
+cli_test(vtk_series "${data}/liggghts_periodic.dump|--vtk|${out}/vtk|--dt|2e-6" -DFILE=${out}/vtk/sinter.pvd
+         "-DFILE_REGEX=timestep=\"0\" part=\"0\" file=\"sinter_0.vtp\".*timestep=\"0\\.003[0-9]*\" part=\"0\" file=\"sinter_1500.vtp\"")
