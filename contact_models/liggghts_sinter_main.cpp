@@ -4,10 +4,12 @@
 
 #include "input.h"
 #include "lammps.h"
+#include "sintering_styles.h"
 
 int main(int argc, char **argv) {
   MPI_Init(&argc, &argv);
   auto *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+  sintering::liggghts::registerFixStyles(lmp);
   lmp->input->file();
   delete lmp;
   MPI_Finalize();

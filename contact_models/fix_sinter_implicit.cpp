@@ -1,0 +1,230 @@
+#include "fix_sinter_implicit.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_gran.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace sintering {
+namespace liggghts {
+
+namespace {
+constexpr double kSphereInertia = 0.4; // I = 2/5 m r^2, as LIGGGHTS integrates spheres
+}
+
+FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), parameters_(lmp) {
+  if (igroup != 0)
+    error->fix_error(FLERR, this, "must be applied to group all (every particle takes part in the solve)");
+  for (int k = 3; k < narg; k += 2) {
+    if (k + 1 >= narg)
+      error->fix_error(FLERR, this, (std::string("missing value after '") + arg[k] + "'").c_str());
+    const std::string key = arg[k], value = arg[k + 1];
+    if (key == "tolerance") {
+      settings_.tolerance = force->numeric(FLERR, arg[k + 1]);
+      if (!(settings_.tolerance > 0.0 && settings_.tolerance < 1.0))
+        error->fix_error(FLERR, this,
+                         ("tolerance = " + value + " is outside the accepted range (0, 1)").c_str());
+    } else if (key == "maxIterations") {
+      settings_.maxIterations = force->inumeric(FLERR, arg[k + 1]);
+      if (settings_.maxIterations < 1)
+        error->fix_error(FLERR, this, ("maxIterations = " + value + " must be at least 1").c_str());
+    } else if (key == "preconditioner") {
+      if (value == "mass")
+        settings_.preconditioner = Preconditioner::Mass;
+      else if (value == "jacobi")
+        settings_.preconditioner = Preconditioner::Jacobi;
+      else
+        error->fix_error(FLERR, this, ("preconditioner = " + value + " is not one of mass, jacobi").c_str());
+    } else {
+      error->fix_error(FLERR, this, ("unknown keyword '" + key + "'").c_str());
+    }
+  }
+  time_integrate = 1;
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extvector = 0;
+  comm_forward = kDofsPerParticle;
+  comm_reverse = kDofsPerParticle;
+}
+
+int FixSinterImplicit::setmask() { return FixConst::INITIAL_INTEGRATE; }
+
+void FixSinterImplicit::init() {
+  auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
+  if (!pair || !pair->contact_match("normal", "sintering"))
+    error->fix_error(FLERR, this, "needs pair_style gran model sintering");
+  tangential_ = pair->contact_match("tangential", "sintering");
+  if (!comm->ghost_velocity)
+    error->fix_error(FLERR, this, "needs ghost velocities: add 'communicate single vel yes'");
+  for (int k = 0; k < modify->nfix; ++k)
+    if (modify->fix[k] != this && modify->fix[k]->time_integrate)
+      error->fix_error(FLERR, this,
+                       (std::string("replaces time integration; remove fix ") + modify->fix[k]->id + " (" +
+                        modify->fix[k]->style + ")")
+                           .c_str());
+  parameters_.connect("fix sinter/implicit", tangential_);
+}
+
+void FixSinterImplicit::gatherContacts() {
+  contacts_.clear();
+  const NeighList *list = force->pair->list;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *neighbours = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = neighbours[jj] & NEIGHMASK;
+      const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum)
+        continue;
+      const double r = std::sqrt(rsq);
+      const Coefficients &c = parameters_.at(type[i], type[j]);
+      const ContactGeometry g = contactGeometry(c, false, radius[i], radius[j], radsum - r);
+      DashpotContact contact{};
+      contact.i = i;
+      contact.j = j;
+      for (int k = 0; k < 3; ++k)
+        contact.normal[k] = delta[k] / r;
+      contact.lever = 0.5 * r;
+      contact.normalDashpot = normalDashpot(c, g.neck_radius);
+      contact.tangentialDashpot =
+          tangential_ ? tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
+      contact.attraction = sinteringForce(c, g.equivalent_radius, g.neck_radius);
+      contacts_.push_back(contact);
+    }
+  }
+}
+
+void FixSinterImplicit::foldGhosts(double *vector) {
+  if (force->newton_pair) {
+    comm_vector_ = vector;
+    comm->reverse_comm_fix(this);
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  for (int k = kDofsPerParticle * atom->nlocal; k < kDofsPerParticle * nall; ++k)
+    vector[k] = 0.0;
+}
+
+void FixSinterImplicit::initial_integrate(int) {
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double dt = update->dt;
+  gatherContacts();
+
+  velocity_.assign(kDofsPerParticle * nall, 0.0);
+  mass_over_dt_.assign(kDofsPerParticle * nlocal, 0.0);
+  for (int i = 0; i < nall; ++i)
+    for (int k = 0; k < 3; ++k) {
+      velocity_[kDofsPerParticle * i + k] = atom->v[i][k];
+      velocity_[kDofsPerParticle * i + 3 + k] = atom->omega[i][k];
+    }
+  for (int i = 0; i < nlocal; ++i) {
+    const double inertia = kSphereInertia * atom->rmass[i] * atom->radius[i] * atom->radius[i];
+    for (int k = 0; k < 3; ++k) {
+      mass_over_dt_[kDofsPerParticle * i + k] = atom->rmass[i] / dt;
+      mass_over_dt_[kDofsPerParticle * i + 3 + k] = inertia / dt;
+    }
+  }
+
+  const SolverComm solver_comm{[this](double *vector) {
+                                 comm_vector_ = vector;
+                                 comm->forward_comm_fix(this);
+                               },
+                               [this](double *vector) { foldGhosts(vector); },
+                               [this](double value) {
+                                 double sum = 0.0;
+                                 MPI_Allreduce(&value, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+                                 return sum;
+                               }};
+  const SolverResult result =
+      solveQuasiStatic(contacts_, mass_over_dt_, velocity_, nlocal, settings_, solver_comm);
+  last_iterations_ = result.iterations;
+  last_residual_ = result.residual;
+  force_evaluations_ += result.iterations + 2; // the starting residual and the pair style's own pass
+  if (!result.converged || !std::isfinite(result.residual)) {
+    std::ostringstream out;
+    out << "fix sinter/implicit: conjugate gradients stopped after " << result.iterations
+        << " iterations at step " << update->ntimestep << " with relative residual " << result.residual
+        << " > tolerance " << settings_.tolerance
+        << "; raise maxIterations, loosen the tolerance, reduce the time step, or try "
+        << "'preconditioner jacobi'";
+    error->all(FLERR, out.str().c_str());
+  }
+
+  for (int i = 0; i < nlocal; ++i)
+    for (int k = 0; k < 3; ++k) {
+      atom->v[i][k] = velocity_[kDofsPerParticle * i + k];
+      atom->omega[i][k] = velocity_[kDofsPerParticle * i + 3 + k];
+      atom->x[i][k] += dt * atom->v[i][k];
+    }
+  simulated_time_ += dt;
+}
+
+double FixSinterImplicit::compute_vector(int index) {
+  switch (index) {
+  case 0:
+    return last_iterations_;
+  case 1:
+    return force_evaluations_;
+  case 2:
+    return last_residual_;
+  case 3:
+    return simulated_time_;
+  default:
+    return update->dt;
+  }
+}
+
+// LIGGGHTS' Comm sends (returned count) x (number of atoms): pack functions return the count per atom.
+int FixSinterImplicit::pack_comm(int n, int *list, double *buf, int, int *) {
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < kDofsPerParticle; ++d)
+      buf[m++] = comm_vector_[kDofsPerParticle * list[k] + d];
+  return kDofsPerParticle;
+}
+
+void FixSinterImplicit::unpack_comm(int n, int first, double *buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int d = 0; d < kDofsPerParticle; ++d)
+      comm_vector_[kDofsPerParticle * i + d] = buf[m++];
+}
+
+int FixSinterImplicit::pack_reverse_comm(int n, int first, double *buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int d = 0; d < kDofsPerParticle; ++d)
+      buf[m++] = comm_vector_[kDofsPerParticle * i + d];
+  return kDofsPerParticle;
+}
+
+void FixSinterImplicit::unpack_reverse_comm(int n, int *list, double *buf) {
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < kDofsPerParticle; ++d)
+      comm_vector_[kDofsPerParticle * list[k] + d] += buf[m++];
+}
+
+} // namespace liggghts
+} // namespace sintering

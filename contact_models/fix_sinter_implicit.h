@@ -1,0 +1,54 @@
+// fix ID all sinter/implicit [tolerance T] [maxIterations N] [preconditioner mass|jacobi]
+//
+// Fully implicit, quasi-static integration of a sintering packing, replacing fix nve/sphere:
+// every step solves (M/dt + C) v_new = M v/dt + F_s(x) for all velocities and angular velocities
+// (quasi_static_solver.h) over the contacts of pair_style gran model sintering, then moves the
+// particles by dt v_new. With real masses (massScaling 1) it is the massless limit of Eqs. (2a)-(2b).
+// Global vector for thermo output: [1] CG iterations of the last step, [2] force evaluations so far
+// (products with C, plus the pair style's own evaluation each step), [3] last relative residual,
+// [4] simulated time since the fix was defined, [5] time step.
+#ifndef FIX_SINTER_IMPLICIT_H
+#define FIX_SINTER_IMPLICIT_H
+
+#include <vector>
+
+#include "fix.h"
+#include "quasi_static_solver.h"
+#include "sintering_liggghts.h"
+
+namespace sintering {
+namespace liggghts {
+
+class FixSinterImplicit : public LAMMPS_NS::Fix {
+public:
+  FixSinterImplicit(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+  int setmask() override;
+  void init() override;
+  void initial_integrate(int) override;
+  double compute_vector(int index) override;
+  int pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc) override;
+  void unpack_comm(int n, int first, double *buf) override;
+  int pack_reverse_comm(int n, int first, double *buf) override;
+  void unpack_reverse_comm(int n, int *list, double *buf) override;
+
+private:
+  void gatherContacts();
+  void foldGhosts(double *vector);
+
+  Parameters parameters_;
+  SolverSettings settings_;
+  bool tangential_ = false;
+  std::vector<DashpotContact> contacts_;
+  std::vector<double> velocity_;
+  std::vector<double> mass_over_dt_;
+  double *comm_vector_ = nullptr;
+  int last_iterations_ = 0;
+  double last_residual_ = 0.0;
+  double force_evaluations_ = 0.0;
+  double simulated_time_ = 0.0;
+};
+
+} // namespace liggghts
+} // namespace sintering
+
+#endif
