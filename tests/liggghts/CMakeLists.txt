@@ -104,6 +104,8 @@ lattice_test(mpi_implicit mpi)
 lattice_test(mpi_explicit mpi -var integrator explicit -var beta 1e18)
 lattice_test(quasistatic_ranks solver -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10)
 lattice_test(quasistatic_massless_tangential_off solver -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 40)
+lattice_test(quasistatic_rigid_motion rigid -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 20
+             -var drift 1e-8 -var spin 2e-5)
 lattice_test(plugin_implicit plugin)
 lattice_test(plugin_explicit plugin -var integrator explicit -var beta 1e18)
 lattice_test(restart_implicit restart)

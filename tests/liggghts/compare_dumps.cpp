@@ -50,15 +50,54 @@ int column(const Dump &d, const std::string &name) {
   auto it = std::find(d.columns.begin(), d.columns.end(), name);
   return it == d.columns.end() ? -1 : static_cast<int>(it - d.columns.begin());
 }
+
+// Total momentum P and angular momentum L about the origin (spins I = 2/5 m r^2 included), with the
+// sums of the magnitudes of their terms as scales.
+struct Totals {
+  double momentum[3] = {0, 0, 0}, angular[3] = {0, 0, 0};
+  double momentum_scale = 0.0, angular_scale = 0.0;
+};
+
+Totals totals(const Dump &d) {
+  const int m = column(d, "mass"), x = column(d, "x"), v = column(d, "vx"), w = column(d, "omegax"),
+            r = column(d, "radius");
+  if (m < 0 || x < 0 || v < 0) {
+    std::cerr << "momentum checks need columns mass, x y z and vx vy vz\n";
+    std::exit(2);
+  }
+  Totals t;
+  for (const auto &row : d.rows) {
+    const double *pos = &row[x], *vel = &row[v];
+    const double p[3] = {row[m] * vel[0], row[m] * vel[1], row[m] * vel[2]};
+    const double l[3] = {pos[1] * p[2] - pos[2] * p[1], pos[2] * p[0] - pos[0] * p[2],
+                         pos[0] * p[1] - pos[1] * p[0]};
+    const double inertia = (w >= 0 && r >= 0) ? 0.4 * row[m] * row[r] * row[r] : 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double spin = w >= 0 ? inertia * row[w + k] : 0.0;
+      t.momentum[k] += p[k];
+      t.angular[k] += l[k] + spin;
+      t.momentum_scale += std::fabs(p[k]);
+      t.angular_scale += std::fabs(l[k]) + std::fabs(spin);
+    }
+  }
+  return t;
+}
+
+double distance(const double *a, const double *b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
   if (argc < 3) {
-    std::cerr << "usage: compare_dumps A B [--rtol R] [--momentum]\n";
+    std::cerr
+        << "usage: compare_dumps A B [--rtol R] [--atol A --columns c1,c2] [--momentum] [--conserved]\n";
     return 2;
   }
   double rtol = 1e-10, atol = -1.0;
-  bool momentum = false;
+  bool momentum = false, conserved = false;
   std::string only;
   for (int k = 3; k < argc; ++k) {
     const std::string arg = argv[k];
@@ -70,11 +109,21 @@ int main(int argc, char **argv) {
       only = "," + std::string(argv[++k]) + ",";
     else if (arg == "--momentum")
       momentum = true;
+    else if (arg == "--conserved")
+      conserved = true;
   }
   const Dump a = read(argv[1]), b = read(argv[2]);
   if (a.columns != b.columns || a.rows.size() != b.rows.size() || a.rows.empty()) {
     std::cerr << "the dumps differ in columns or number of atoms\n";
     return 1;
+  }
+  if (conserved) {
+    const Totals ta = totals(a), tb = totals(b);
+    const double dp = distance(ta.momentum, tb.momentum) / ta.momentum_scale;
+    const double dl = distance(ta.angular, tb.angular) / ta.angular_scale;
+    std::cout << "momentum change / sum |m v| = " << dp << ", angular momentum change / sum |L| = " << dl
+              << "\n";
+    return (dp < 1e-9 && dl < 1e-9) ? 0 : 1;
   }
   double worst = 0.0;
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
@@ -96,22 +145,12 @@ int main(int argc, char **argv) {
       }
     }
   }
-  std::cout << a.rows.size() << " atoms x " << a.columns.size() << " columns agree, max "
+  std::cout << a.rows.size() << " atoms agree in " << (only.empty() ? "all columns" : only) << ", max "
             << (atol >= 0 ? "absolute" : "relative") << " difference " << worst << "\n";
   if (momentum) {
-    const int m = column(a, "mass"), vx = column(a, "vx");
-    if (m < 0 || vx < 0) {
-      std::cerr << "--momentum needs columns mass and vx vy vz\n";
-      return 2;
-    }
-    double total[3] = {0, 0, 0}, magnitude = 0.0;
-    for (const auto &row : a.rows)
-      for (int k = 0; k < 3; ++k) {
-        total[k] += row[m] * row[vx + k];
-        magnitude += row[m] * std::fabs(row[vx + k]);
-      }
-    const double drift =
-        std::sqrt(total[0] * total[0] + total[1] * total[1] + total[2] * total[2]) / magnitude;
+    const Totals t = totals(a);
+    const double zero[3] = {0, 0, 0};
+    const double drift = distance(t.momentum, zero) / t.momentum_scale;
     std::cout << "total momentum / sum |m v| = " << drift << "\n";
     if (!(drift < 1e-10))
       return 1;

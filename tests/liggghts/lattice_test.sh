@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# lattice_test.sh mpi|solver|plugin|restart WORK LIGGGHTS PLUGIN COMPARE HERE CASES [-var name value ...]
+# lattice_test.sh mpi|solver|rigid|plugin|restart WORK LIGGGHTS PLUGIN COMPARE HERE CASES [-var name value ...]
 # mpi:     liggghts-sinter on 1, 2 and 4 MPI ranks give the same final state (and momentum stays zero);
 # solver:  fix sinter/implicit on 1, 2 and 4 ranks and as plugin: positions to 1e-10, velocities to
 #          1e-5 (the conjugate-gradient tolerance 1e-8 times the iterations' round-off growth), and
 #          momentum conserved;
+# rigid:   a drifting and rotating compact keeps its momentum and angular momentum (1 and 2 ranks);
 # plugin:  the stock liggghts with the preloaded plugin, on 1 and 2 ranks, gives that state too;
 # restart: 50 steps, write_restart, read_restart, 50 steps give the state of 100 straight steps:
 #          the positions to 1e-6 R. Not to round-off: at the start of every run LIGGGHTS recomputes the
@@ -40,6 +41,12 @@ case $mode in
       "$compare" serial.dump "$other" --rtol 1e-5 --columns vx,vy,vz,omegax,omegay,omegaz
     done
     "$compare" serial.dump serial.dump --momentum
+    ;;
+  rigid)
+    run start.dump 1 "$exe" -var nsteps 0
+    run two_ranks.dump 2 "$exe"
+    "$compare" start.dump serial.dump --conserved
+    "$compare" start.dump two_ranks.dump --conserved
     ;;
   plugin)
     LD_PRELOAD=$plugin run plugin_serial.dump 1 /usr/bin/liggghts
