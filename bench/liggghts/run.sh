@@ -12,7 +12,8 @@
 #           stability check, implicit/explicit dashpot).
 # Every configuration of a part is run once per repetition, interleaved (a, b, c, a, b, c, ...), so that
 # the per-repetition ratios compare runs made under the same machine load; tables give medians over the
-# repetitions of the times and of those ratios. Times are LIGGGHTS' own "Loop time" and "Pair time" of
+# repetitions (default 7) of the times and of those ratios. An "A/A control" row reruns one configuration
+# against itself: its ratio shows the noise of the machine at the time. Times are LIGGGHTS' own "Loop time" and "Pair time" of
 # the timed run (after a 20-step warm-up run in the same process).
 # --quick: smaller packings, fewer steps, 3 repetitions (a smoke test of the script, ~1-2 min).
 # Logs and records.tsv go to --out (default results/bench-liggghts/<date>), never into the repository.
@@ -24,14 +25,14 @@ root=$(cd "$here/../.." && pwd)
 exe=${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}
 plugin=${SINTER_PLUGIN:-$root/build/bin/libliggghts_sintering.so}
 stock=${LIGGGHTS:-/usr/bin/liggghts}
-reps=5 quick=0 parts="1 2 3 4" out=""
+reps=7 quick=0 parts="1 2 3 4" out=""
 while (($#)); do
   case $1 in
     --quick) quick=1 reps=3 ;;
     --reps) reps=$2; shift ;;
     --parts) parts=$2; shift ;;
     --out) out=$2; shift ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -102,6 +103,7 @@ for part in $parts; do
           bench 1 "$n" "$steps" "sintering (liggghts-sinter)" "hertz/history (liggghts-sinter)" "$rep" 1 exe "${sinter[@]}"
           bench 1 "$n" "$steps" "hertz/history (stock liggghts)" "hertz/history (liggghts-sinter)" "$rep" 1 stock "${hertz[@]}"
           bench 1 "$n" "$steps" "sintering (stock liggghts + plugin)" "hertz/history (stock liggghts)" "$rep" 1 plugin "${sinter[@]}"
+          bench 1 "$n" "$steps" "A/A control: sintering (liggghts-sinter) again" "sintering (liggghts-sinter)" "$rep" 1 exe "${sinter[@]}"
         done
       done ;;
     2)
@@ -130,6 +132,7 @@ for part in $parts; do
       for ((rep = 1; rep <= reps; rep++)); do
         bench 4 "$n" "$steps" "hertz/history" - "$rep" 1 exe "${hertz[@]}"
         bench 4 "$n" "$steps" "$base" "hertz/history" "$rep" 1 exe "${sinter[@]}"
+        bench 4 "$n" "$steps" "A/A control: $base again" "$base" "$rep" 1 exe "${sinter[@]}"
         bench 4 "$n" "$steps" "tangential off" "$base" "$rep" 1 exe "${sinter[@]}" -var tangential off
         bench 4 "$n" "$steps" "fix nve (rotation not integrated)" "$base" "$rep" 1 exe "${sinter[@]}" -var integrator nve
         bench 4 "$n" "$steps" "tangential off + fix nve" "$base" "$rep" 1 exe "${sinter[@]}" -var tangential off -var integrator nve
