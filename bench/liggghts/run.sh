@@ -44,6 +44,17 @@ records=$out/records.tsv commands=$out/commands.txt
 : >"$commands"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 for f in "$exe" "$plugin" "$stock"; do [[ -e $f ]] || { echo "run.sh: missing $f (build first)" >&2; exit 1; }; done
+# Benchmark private copies: the build directory is shared, and a rebuild during the run must not
+# change the code under test.
+mkdir -p "$out/bin"
+cp "$exe" "$out/bin/liggghts-sinter" && cp "$plugin" "$out/bin/libliggghts_sintering.so"
+{
+  echo "liggghts-sinter: $exe, sha256 $(sha256sum "$exe" | cut -c1-16), built $(date -u -r "$exe" '+%F %T UTC')"
+  echo "plugin: $plugin, sha256 $(sha256sum "$plugin" | cut -c1-16)"
+  echo "stock: $stock ($(dpkg-query -W -f='${Package} ${Version}' liggghts 2>/dev/null || echo unknown))"
+  echo "repository: $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
+} | tee "$out/binaries.txt" >&2
+exe=$out/bin/liggghts-sinter plugin=$out/bin/libliggghts_sintering.so
 
 if ((quick)); then
   p1_sizes=("10 200")          # "n steps"
@@ -149,7 +160,7 @@ done
 {
   echo "Date: $(date -u '+%Y-%m-%d %H:%M UTC'); machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'); $reps repetitions (medians)."
   echo
-  sed 's/^/    /' "$out/load.txt"
+  sed 's/^/    /' "$out/binaries.txt" "$out/load.txt"
   echo
   python3 "$here/summarise.py" table "$records"
 } | tee "$out/summary.md"
