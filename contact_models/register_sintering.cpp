@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fix_insert_stream.h" // fix_insert_stream_predefined.h, pulled in below, does not include its base
+#include "fix_sinter_adapt.h"
 #include "fix_sinter_implicit.h"
 #include "granular_styles.h"
 #include "modify.h"
@@ -71,4 +72,5 @@ const RegisterSinteringModels kRegisterSinteringModels;
 void sintering::liggghts::registerFixStyles(LAMMPS_NS::LAMMPS *lmp) {
   FixTable &table = *(lmp->modify->*fixTableMember(ModifyFixTable{}));
   table["sinter/implicit"] = &createFix<FixSinterImplicit>;
+  table["sinter/adapt"] = &createFix<FixSinterAdapt>;
 }

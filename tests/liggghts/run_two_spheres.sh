@@ -12,6 +12,7 @@ while (($# >= 2)); do
   vars+=(-var "$1" "$2")
   case $1 in radius1 | radius2 | temperature | beta | dt | h0 | eta | ut0 | ramp) checks+=("--$1" "$2") ;; esac
   [[ $1 == wall ]] && checks+=(--wall 1)
+  [[ $1 == neckChange ]] && checks+=(--neck-change "$2")
   [[ $1 == ut0 ]] && vars+=(-var slip "$work/slip.csv") && checks+=(--slip "$work/slip.csv")
   shift 2
 done

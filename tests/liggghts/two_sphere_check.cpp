@@ -12,6 +12,7 @@
 // decays as du/dt = -(eta c_t / m_t) u (Eq. 2b), m_t the sliding-mode mass of sintering_law.h:
 // ln(u/u0) = -integral of eta c_t(h(t)) / m_t dt, to 1 % of the integral (trapezoid rule over the
 // rows; the implicit kick adds a relative error of about k dt / 2, the explicit one about the same).
+// With --neck-change TOL (fix sinter/adapt), dt is the first step and the offset grows by 2 TOL t.
 // With --ramp (K/s) the temperature rises linearly (a heating schedule) and the exact solution is
 // taken in the reduced time s = integral dt / tau(T(t)), in which it does not depend on T.
 // Exit status 0 when every row is within its tolerance and the last row's tolerance is below
@@ -99,7 +100,7 @@ int main(int argc, char **argv) {
   std::map<std::string, double> opt{
       {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},      {"beta", 1.0}, {"dt", 1.0},
       {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},  {"ut0", 0.0},
-      {"wall", 0.0},      {"ramp", 0.0}};
+      {"wall", 0.0},      {"ramp", 0.0},      {"neck-change", 0.0}};
   std::string csv, slip;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = std::string(argv[k]).substr(2);
@@ -179,7 +180,11 @@ int main(int argc, char **argv) {
     const double x = exact::neckRatio(x0, reduced_time, copper.dihedralAngle);
     const double h_exact = 0.5 * x * x * rstar;
     const double f = rateAt(h_exact, temperatureAt(r.t));
-    const double offset = 0.5 * dt * std::log(rate(h0) / rate(h_exact)) + dt + inertial_delay;
+    // Adaptive steps (--neck-change TOL) change h by eps = 2 TOL per step (h ~ a^2): the same left
+    // Riemann sum then runs ahead by about eps t.
+    const double adaptive_offset = 2.0 * opt["neck-change"] * r.t;
+    const double offset =
+        0.5 * dt * std::log(rate(h0) / rate(h_exact)) + dt + inertial_delay + adaptive_offset;
     const double tolerance = 2.0 * offset * f / h_exact + 1e-9;
     const double error = std::fabs(r.h - h_exact) / h_exact;
     const double neck_error = std::fabs(r.a - std::sqrt(2.0 * rstar * r.h)) / r.a;

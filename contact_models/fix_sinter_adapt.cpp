@@ -1,0 +1,145 @@
+#include "fix_sinter_adapt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace sintering {
+namespace liggghts {
+
+namespace {
+constexpr double kMaxGrowth = 2.0;
+}
+
+FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), parameters_(lmp) {
+  bool has_change = false, has_min = false, has_max = false;
+  for (int k = 3; k < narg; k += 2) {
+    if (k + 1 >= narg)
+      error->fix_error(FLERR, this, (std::string("missing value after '") + arg[k] + "'").c_str());
+    const std::string key = arg[k], text = arg[k + 1];
+    const double value = force->numeric(FLERR, arg[k + 1]);
+    auto require = [&](bool ok, const char *range) {
+      if (!ok || !std::isfinite(value))
+        error->fix_error(FLERR, this,
+                         (key + " = " + text + " is outside the accepted range " + range).c_str());
+    };
+    if (key == "neckChange") {
+      require(value > 0.0 && value < 1.0, "(0, 1)");
+      neck_change_ = value;
+      has_change = true;
+    } else if (key == "dtMin") {
+      require(value > 0.0, "(0, inf) s");
+      dt_min_ = value;
+      has_min = true;
+    } else if (key == "dtMax") {
+      require(value > 0.0, "(0, inf) s");
+      dt_max_ = value;
+      has_max = true;
+    } else if (key == "until") {
+      require(value > 0.0, "(0, inf) s");
+      until_ = value;
+    } else if (key == "neckFloor") {
+      require(value > 0.0 && value <= 1.0, "(0, 1]");
+      neck_floor_ = value;
+    } else {
+      error->fix_error(FLERR, this, ("unknown keyword '" + key + "'").c_str());
+    }
+  }
+  if (!has_change || !has_min || !has_max)
+    error->fix_error(FLERR, this, "needs neckChange, dtMin and dtMax");
+  if (dt_min_ > dt_max_) {
+    std::ostringstream out;
+    out << "dtMin = " << dt_min_ << " s exceeds dtMax = " << dt_max_ << " s";
+    error->fix_error(FLERR, this, out.str().c_str());
+  }
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+}
+
+int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP; }
+
+void FixSinterAdapt::init() {
+  if (!force->pair_match("gran", 0))
+    error->fix_error(FLERR, this, "needs pair_style gran model sintering");
+  parameters_.connect("fix sinter/adapt", false);
+}
+
+double FixSinterAdapt::largestNeckRate() {
+  const NeighList *list = force->pair->list;
+  double **x = atom->x, **v = atom->v;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  double largest = 0.0;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *neighbours = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = neighbours[jj] & NEIGHMASK;
+      const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum)
+        continue;
+      const double r = std::sqrt(rsq);
+      const ContactGeometry g =
+          contactGeometry(parameters_.at(type[i], type[j]), false, radius[i], radius[j], radsum - r);
+      double vn = 0.0;
+      for (int k = 0; k < 3; ++k)
+        vn += (v[i][k] - v[j][k]) * delta[k] / r;
+      const double neck = std::max(g.neck_radius, neck_floor_ * g.equivalent_radius);
+      // da/dt = R* (dh/dt) / a with dh/dt = -vn; relative to the (floored) neck.
+      largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / (neck * neck));
+    }
+  }
+  double global = 0.0;
+  MPI_Allreduce(&largest, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
+}
+
+void FixSinterAdapt::end_of_step() {
+  const double rate = largestNeckRate();
+  last_change_ = rate * update->dt;
+  double dt = rate > 0.0 ? neck_change_ / rate : dt_max_;
+  dt = std::min({dt, kMaxGrowth * update->dt, dt_max_});
+  dt = std::max(dt, dt_min_);
+  // Past `until` (the rest of a run chunk) the steps shrink to dtMin, so that time hardly advances.
+  const double remaining = until_ - update->get_cur_time();
+  if (until_ > 0.0)
+    dt = remaining > 0.0 ? std::min(dt, remaining) : dt_min_;
+  if (dt == update->dt)
+    return;
+  update->update_time();
+  update->dt = dt;
+  if (force->pair)
+    force->pair->reset_dt();
+  for (int k = 0; k < modify->nfix; ++k)
+    modify->fix[k]->reset_dt();
+}
+
+double FixSinterAdapt::compute_vector(int index) {
+  switch (index) {
+  case 0:
+    return update->dt;
+  case 1:
+    return last_change_;
+  default:
+    return update->get_cur_time();
+  }
+}
+
+} // namespace liggghts
+} // namespace sintering

@@ -1,0 +1,44 @@
+// fix ID all sinter/adapt neckChange TOL dtMin DTMIN dtMax DTMAX [neckFloor F] [until T]
+//
+// Adaptive time step that follows the sintering kinetics: after every step the next dt is chosen so
+// that the largest relative change of any neck in one step, |da/dt| dt / max(a, F R*) with
+// da/dt = R* (dh/dt) / a (Coble, a^2 = 2 R* h), stays at TOL; dt grows by at most a factor 2 per step
+// and stays in [DTMIN, DTMAX]. F (default 0.05) keeps necks that just formed, whose relative growth
+// rate diverges, from forcing dt to DTMIN. For the implicit integrators (implicitDashpot on,
+// fix sinter/implicit); the explicit dashpot's stability check still applies. With `until T` the
+// steps also end exactly at the simulated time T (s), and take dtMin after it.
+// Global vector for thermo output: [1] dt, [2] largest relative neck change of the last step,
+// [3] simulated time.
+#ifndef FIX_SINTER_ADAPT_H
+#define FIX_SINTER_ADAPT_H
+
+#include "fix.h"
+#include "sintering_liggghts.h"
+
+namespace sintering {
+namespace liggghts {
+
+class FixSinterAdapt : public LAMMPS_NS::Fix {
+public:
+  FixSinterAdapt(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+  int setmask() override;
+  void init() override;
+  void end_of_step() override;
+  double compute_vector(int index) override;
+
+private:
+  double largestNeckRate();
+
+  Parameters parameters_;
+  double neck_change_ = 0.0;
+  double dt_min_ = 0.0;
+  double dt_max_ = 0.0;
+  double neck_floor_ = 0.05;
+  double until_ = -1.0;
+  double last_change_ = 0.0;
+};
+
+} // namespace liggghts
+} // namespace sintering
+
+#endif
