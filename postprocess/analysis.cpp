@@ -16,6 +16,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegree = 180 / 3.14159265358979323846;
 // Displacements and distances to the centre below this fraction of the mean radius count as zero.
 constexpr double kNegligible = 1e-6;
+// Skin of the contact candidate list, in mean radii: larger means fewer searches, more pairs to test.
+constexpr double kSkin = 0.5;
 
 class Stopwatch {
 public:
@@ -99,7 +101,7 @@ void Analysis::separation(const Box *box, const double *x, const double *y, cons
 double Analysis::volume(const Frame &frame, const Points &points) const {
   switch (options_.volume) {
   case VolumeMethod::Gyration:
-    return std::sqrt(std::max(0.0, gyration_determinant(points)));
+    return std::sqrt(std::max(0.0, gyration(points).determinant));
   case VolumeMethod::Hull:
     return hull_volume(points);
   case VolumeMethod::Box:
@@ -162,6 +164,45 @@ void Analysis::gather(const Frame &frame) {
   if (!unknown.empty())
     throw InputError(where(frame) + ": " + std::to_string(unknown.size()) +
                      " ids are not in the first frame: " + list_ids(unknown) + " (--intersect drops them)");
+}
+
+// Contact candidates as in a Verlet list: the pairs closer than reach = contact range + skin when the list
+// was built. Now write every position as an isotropic scaling s about the centroid of the build-time
+// positions plus a residual w_i: r_i = c + s (r_i,b - c_b) + w_i. Then r_ij = s r_ij,b + (w_j - w_i), so a
+// pair missing from the list (r_ij,b >= reach) has r_ij >= s * reach - 2 max|w| and cannot overlap while
+// that bound is at least the contact range 2 R_max. s is taken from the gyration tensors, which makes
+// max|w| small for a uniformly shrinking compact; the bound holds for any s. Periodic boxes always rebuild
+// (the minimum image breaks the argument), as does any change of the analysed particle set.
+bool Analysis::candidates_still_cover(const Points &points, const Box *box, double contact_range) const {
+  const ContactCandidates &c = candidates_;
+  if (!c.built || box != nullptr || c.members != gathered_)
+    return false;
+  const Gyration now = gyration(points);
+  const double s = now.determinant > 0 && c.gyration.determinant > 0
+                       ? std::pow(now.determinant / c.gyration.determinant, 1.0 / 6)
+                       : 1.0;
+  double max_w2 = 0;
+  for (std::size_t k = 0; k < points.n; ++k) {
+    const double w[3] = {points.x[k] - now.centre[0] - s * (c.x[k] - c.gyration.centre[0]),
+                         points.y[k] - now.centre[1] - s * (c.y[k] - c.gyration.centre[1]),
+                         points.z[k] - now.centre[2] - s * (c.z[k] - c.gyration.centre[2])};
+    max_w2 = std::max(max_w2, w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  }
+  return s * c.reach - 2 * std::sqrt(max_w2) >= contact_range;
+}
+
+void Analysis::build_candidates(const Frame &frame, const Points &points, const Box *box,
+                                double contact_range) {
+  ContactCandidates &c = candidates_;
+  c.reach = contact_range + kSkin * mean_radius_;
+  c.pairs = search(frame, points, box, box != nullptr ? contact_range : c.reach, options_.threads);
+  c.members = gathered_;
+  c.x.assign(points.x, points.x + points.n);
+  c.y.assign(points.y, points.y + points.n);
+  c.z.assign(points.z, points.z + points.n);
+  c.gyration = gyration(points);
+  c.built = true;
+  ++neighbour_searches_;
 }
 
 FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepTimes &times) {
@@ -258,8 +299,10 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     // Overlapping neighbours r_ij < R_i + R_j in this frame.
     Stopwatch watch(times.coordination);
     const double max_radius = n > 0 ? *std::max_element(gr_.begin(), gr_.end()) : 0;
+    if (!candidates_still_cover(points, box, 2 * max_radius))
+      build_candidates(frame, points, box, 2 * max_radius);
     std::size_t contacts = 0;
-    for (const Pair &p : search(frame, points, box, 2 * max_radius, options_.threads)) {
+    for (const Pair &p : candidates_.pairs) {
       double d[3];
       separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);
       const double reach = gr_[p.i] + gr_[p.j];

@@ -3,6 +3,7 @@
 
 #include "frame.h"
 #include "neighbours.h"
+#include "volume.h"
 
 #include <cstdint>
 #include <unordered_map>
@@ -61,11 +62,25 @@ public:
 
   double mean_radius() const { return mean_radius_; }
   const std::vector<Pair> &pairs() const { return pairs_; }
+  // kd-tree searches for contact candidates so far (the list is reused while provably complete).
+  std::size_t neighbour_searches() const { return neighbour_searches_; }
 
 private:
   static constexpr std::uint32_t kAbsent = UINT32_MAX;
 
+  // Pairs that may overlap, kept from the frame they were searched in (see analysis.cpp).
+  struct ContactCandidates {
+    bool built = false;
+    double reach = 0;                   // search radius: contact range + skin
+    std::vector<Pair> pairs;            // gathered indices
+    std::vector<std::uint32_t> members; // gathered_ at the search
+    std::vector<double> x, y, z;        // positions at the search
+    Gyration gyration;                  // of those positions
+  };
+
   void gather(const Frame &frame);
+  bool candidates_still_cover(const Points &points, const Box *box, double contact_range) const;
+  void build_candidates(const Frame &frame, const Points &points, const Box *box, double contact_range);
   double volume(const Frame &frame, const Points &points) const;
   // Separation r_j - r_i of the current frame, minimum image in periodic boxes.
   void separation(const Box *box, const double *x, const double *y, const double *z, std::uint32_t i,
@@ -84,6 +99,9 @@ private:
   std::vector<std::uint32_t> slot_;     // reference index -> gathered index or kAbsent
   std::vector<std::uint32_t> gathered_; // gathered index -> reference index
   std::vector<double> gx_, gy_, gz_, gr_;
+
+  ContactCandidates candidates_;
+  std::size_t neighbour_searches_ = 0;
 };
 
 } // namespace sinter

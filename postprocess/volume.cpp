@@ -8,17 +8,19 @@ extern "C" {
 
 namespace sinter {
 
-double gyration_determinant(const Points &p) {
+Gyration gyration(const Points &p) {
+  Gyration g;
   if (p.n == 0)
-    return 0;
-  double c[3] = {0, 0, 0};
+    return g;
+  double *c = g.centre;
   for (std::size_t i = 0; i < p.n; ++i) {
     c[0] += p.x[i];
     c[1] += p.y[i];
     c[2] += p.z[i];
   }
-  for (double &v : c)
-    v /= static_cast<double>(p.n);
+  const double n = static_cast<double>(p.n);
+  for (int d = 0; d < 3; ++d)
+    c[d] /= n;
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   for (std::size_t i = 0; i < p.n; ++i) {
     const double dx = p.x[i] - c[0], dy = p.y[i] - c[1], dz = p.z[i] - c[2];
@@ -29,9 +31,9 @@ double gyration_determinant(const Points &p) {
     yz += dy * dz;
     zz += dz * dz;
   }
-  const double n = static_cast<double>(p.n);
   xx /= n, xy /= n, xz /= n, yy /= n, yz /= n, zz /= n;
-  return xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+  g.determinant = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+  return g;
 }
 
 double hull_volume(const Points &p) {

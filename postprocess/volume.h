@@ -5,9 +5,14 @@
 
 namespace sinter {
 
-// Determinant of the gyration tensor G = <(r - <r>)(r - <r>)^T> of the centres. For a compact that keeps
-// its shape, V is proportional to sqrt(det G).
-double gyration_determinant(const Points &points);
+struct Gyration {
+  double centre[3] = {0, 0, 0}; // <r>
+  double determinant = 0;       // det G, G = <(r - <r>)(r - <r>)^T>
+};
+
+// Centroid and gyration tensor determinant of the centres. For a compact that keeps its shape, V is
+// proportional to sqrt(det G).
+Gyration gyration(const Points &points);
 
 // Volume of the convex hull of the centres (qhull); 0 when the centres are fewer than 4 or coplanar.
 double hull_volume(const Points &points);

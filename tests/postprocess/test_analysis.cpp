@@ -153,6 +153,40 @@ TEST(SingleMovedParticle, PerParticleFields) {
   EXPECT_TRUE(std::isnan(f.distance_change[3])); // no initial neighbours
 }
 
+TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise) {
+  Frame first = lattice_frame(512, 1.95, 1, 17);
+  const auto c = centroid(first);
+  std::mt19937_64 rng(9);
+  AnalysisOptions options;
+  Analysis a(first, options);
+  // A slowly shrinking compact with small non-affine noise: one kd-tree search serves every frame.
+  for (int k = 0; k < 6; ++k) {
+    Frame f = shrunk(first, std::pow(0.995, k), c.data(), k);
+    std::normal_distribution<double> noise(0, 0.01);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      f.x[i] += noise(rng), f.y[i] += noise(rng), f.z[i] += noise(rng);
+    EXPECT_EQ(analyse(a, f).coordination_mean, brute_force_coordination(f)) << "frame " << k;
+  }
+  EXPECT_EQ(a.neighbour_searches(), 1u);
+  // Large non-affine moves (half a radius): the bound fails, the candidates are searched again.
+  Frame shaken = first;
+  std::normal_distribution<double> big(0, 0.5);
+  for (std::size_t i = 0; i < shaken.size(); ++i)
+    shaken.x[i] += big(rng), shaken.y[i] += big(rng), shaken.z[i] += big(rng);
+  EXPECT_EQ(analyse(a, shaken).coordination_mean, brute_force_coordination(shaken));
+  EXPECT_EQ(a.neighbour_searches(), 2u);
+  // Strong shrinking alone also exhausts the skin.
+  const Frame squeezed = shrunk(shaken, 0.7, c.data(), 99);
+  EXPECT_EQ(analyse(a, squeezed).coordination_mean, brute_force_coordination(squeezed));
+  EXPECT_EQ(a.neighbour_searches(), 3u);
+  // Periodic boxes search every frame.
+  first.box->periodic = {true, true, true};
+  Analysis p(first, options);
+  analyse(p, first);
+  analyse(p, first);
+  EXPECT_EQ(p.neighbour_searches(), 2u);
+}
+
 TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
@@ -242,11 +276,13 @@ TEST(Volumes, GyrationAndHullOfAKnownCube) {
     f.z.push_back(k & 4 ? 1 : -1);
   }
   const Points p{f.x.data(), f.y.data(), f.z.data(), 8};
-  EXPECT_DOUBLE_EQ(gyration_determinant(p), 1);
+  EXPECT_DOUBLE_EQ(gyration(p).determinant, 1);
+  EXPECT_EQ(gyration(p).centre[2], 0);
   EXPECT_NEAR(hull_volume(p), 8, 1e-12);
   const Points flat{f.x.data(), f.y.data(), f.z.data(), 4}; // the z = -1 face
   EXPECT_EQ(hull_volume(flat), 0);
-  EXPECT_NEAR(gyration_determinant(flat), 0, 1e-15);
+  EXPECT_NEAR(gyration(flat).determinant, 0, 1e-15);
+  EXPECT_EQ(gyration(flat).centre[2], -1);
 }
 
 TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
