@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 namespace sinter {
 
@@ -169,35 +171,30 @@ std::int64_t read_integer_line(LineReader &lines, std::string_view item) {
   return value;
 }
 
-void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &frame) {
+// Reads the n atom lines, block by block as the line buffer holds them, each block parsed on `threads`
+// threads (rows of different lines are independent).
+void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &frame, unsigned threads) {
   // Storage grows with the lines actually read, so a bogus atom count cannot exhaust memory.
   std::vector<int> image[3];
-  double *position[3] = {};
   const auto reserve = [&](std::size_t size) {
     frame.resize(size);
     frame.type.resize(layout.has_type ? size : 0);
     for (int d = 0; d < 3; ++d)
       image[d].resize(layout.image_column[d] ? size : 0);
-    position[0] = frame.x.data();
-    position[1] = frame.y.data();
-    position[2] = frame.z.data();
   };
-  reserve(std::min<std::size_t>(n, 1 << 16));
+  reserve(0);
   const std::size_t ncolumns = layout.columns.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i == frame.size())
-      reserve(std::min(n, 2 * i));
-    std::string_view line;
-    const bool more = lines.next(line);
-    if (!more || is_item(line))
-      lines.fail((more ? "" : "unexpected end of file: ") + std::string("ITEM: ATOMS announced ") +
-                     std::to_string(n) + " atoms, found " + std::to_string(i),
-                 more ? line : "");
+  // Parses atom line `line` (line number `number`) into row i.
+  const auto parse = [&](std::string_view line, std::size_t i, std::size_t number) {
+    if (is_item(line))
+      lines.fail_at(
+          number, "ITEM: ATOMS announced " + std::to_string(n) + " atoms, found " + std::to_string(i), line);
     std::string_view rest = line;
     for (std::size_t c = 0; c < ncolumns; ++c) {
       const std::string_view token = next_token(rest);
       if (token.empty())
-        lines.fail("expected " + std::to_string(ncolumns) + " columns, found " + std::to_string(c), line);
+        lines.fail_at(number, "expected " + std::to_string(ncolumns) + " columns, found " + std::to_string(c),
+                      line);
       bool ok = true;
       switch (layout.columns[c]) {
       case Column::Skip:
@@ -210,15 +207,15 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
         break;
       case Column::X:
       case Column::Xu:
-        ok = parse_double(token, position[0][i]);
+        ok = parse_double(token, frame.x[i]);
         break;
       case Column::Y:
       case Column::Yu:
-        ok = parse_double(token, position[1][i]);
+        ok = parse_double(token, frame.y[i]);
         break;
       case Column::Z:
       case Column::Zu:
-        ok = parse_double(token, position[2][i]);
+        ok = parse_double(token, frame.z[i]);
         break;
       case Column::Ix:
         ok = parse_integer(token, image[0][i]);
@@ -235,10 +232,44 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
         break;
       }
       if (!ok)
-        lines.fail("bad value '" + std::string(token) + "' in column " + std::to_string(c + 1), line);
+        lines.fail_at(number, "bad value '" + std::string(token) + "' in column " + std::to_string(c + 1),
+                      line);
     }
     if (!trim(rest).empty())
-      lines.fail("more than " + std::to_string(ncolumns) + " columns", line);
+      lines.fail_at(number, "more than " + std::to_string(ncolumns) + " columns", line);
+  };
+
+  constexpr std::size_t kLinesPerThread = 4096;
+  std::vector<std::string_view> block;
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t count = lines.next_lines(n - i, block);
+    if (count == 0)
+      lines.fail("unexpected end of file: ITEM: ATOMS announced " + std::to_string(n) + " atoms, found " +
+                     std::to_string(i),
+                 "");
+    if (i + count > frame.size())
+      reserve(std::min(n, std::max(i + count, 2 * frame.size())));
+    const std::size_t first_number = lines.line_number() + 1 - count;
+    const std::size_t parts = std::clamp<std::size_t>(count / kLinesPerThread, 1, threads);
+    std::vector<std::exception_ptr> errors(parts);
+    const auto work = [&](std::size_t part) {
+      try {
+        for (std::size_t b = count * part / parts; b < count * (part + 1) / parts; ++b)
+          parse(block[b], i + b, first_number + b);
+      } catch (...) {
+        errors[part] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t part = 1; part < parts; ++part)
+      pool.emplace_back(work, part);
+    work(0);
+    for (auto &thread : pool)
+      thread.join();
+    for (const auto &error : errors) // the first bad line wins
+      if (error)
+        std::rethrow_exception(error);
+    i += count;
   }
   if (layout.has_diameter)
     for (double &r : frame.radius)
@@ -262,10 +293,11 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
 
 } // namespace
 
-TextDumpReader::TextDumpReader(std::unique_ptr<ByteSource> source, std::string name)
-    : lines_(std::move(source), std::move(name)) {}
+TextDumpReader::TextDumpReader(std::unique_ptr<ByteSource> source, std::string name, unsigned threads)
+    : lines_(std::move(source), std::move(name)), threads_(std::max(1u, threads)) {}
 
-TextDumpReader::TextDumpReader(const std::string &path) : TextDumpReader(open_file(path), path) {}
+TextDumpReader::TextDumpReader(const std::string &path, unsigned threads)
+    : TextDumpReader(open_file(path), path, threads) {}
 
 bool TextDumpReader::next(Frame &frame) {
   std::string_view line;
@@ -296,7 +328,7 @@ bool TextDumpReader::next(Frame &frame) {
       const Layout layout = make_layout(header.substr(5), lines_, line);
       if (layout.images() && !frame.box)
         lines_.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
-      read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame);
+      read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_);
       return true;
     } else {
       // Unknown section: skip its lines up to the next ITEM:.

@@ -11,14 +11,16 @@ namespace sinter {
 // are skipped. Any malformed or truncated input throws InputError naming file, line and text.
 class TextDumpReader {
 public:
-  TextDumpReader(std::unique_ptr<ByteSource> source, std::string name);
-  explicit TextDumpReader(const std::string &path);
+  // `threads`: threads parsing the atom lines of big frames.
+  TextDumpReader(std::unique_ptr<ByteSource> source, std::string name, unsigned threads = 1);
+  explicit TextDumpReader(const std::string &path, unsigned threads = 1);
 
   // Reads the next frame into `frame` (reusing its storage); false at the end of the input.
   bool next(Frame &frame);
 
 private:
   LineReader lines_;
+  unsigned threads_;
 };
 
 } // namespace sinter

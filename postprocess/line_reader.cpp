@@ -107,14 +107,32 @@ bool LineReader::next(std::string_view &line) {
       break;
     }
   }
+  line = take_line(newline);
+  return true;
+}
+
+std::string_view LineReader::take_line(const char *end) {
   const char *first = buffer_.data() + begin_;
-  std::size_t length = static_cast<std::size_t>(newline - first);
+  std::size_t length = static_cast<std::size_t>(end - first);
   begin_ = std::min(end_, begin_ + length + 1);
   if (length > 0 && first[length - 1] == '\r')
     --length;
-  line_ = line = std::string_view(first, length);
+  line_ = std::string_view(first, length);
   ++line_number_;
-  return true;
+  return line_;
+}
+
+std::size_t LineReader::next_lines(std::size_t max, std::vector<std::string_view> &lines) {
+  lines.clear();
+  std::string_view line;
+  if (max == 0 || !next(line)) // next() refills the buffer when needed; later lines come from it as is
+    return 0;
+  lines.push_back(line);
+  const char *newline = nullptr;
+  while (lines.size() < max && (newline = static_cast<const char *>(
+                                    std::memchr(buffer_.data() + begin_, '\n', end_ - begin_))) != nullptr)
+    lines.push_back(take_line(newline));
+  return lines.size();
 }
 
 void LineReader::unread() {
@@ -123,11 +141,14 @@ void LineReader::unread() {
 }
 
 void LineReader::fail(std::string_view what, std::string_view text) const {
+  fail_at(line_number_, what, text);
+}
+
+void LineReader::fail_at(std::size_t line, std::string_view what, std::string_view text) const {
   std::string shown(text.substr(0, kMaxShownText));
   if (text.size() > kMaxShownText)
     shown += "...";
-  throw InputError(name_ + ":" + std::to_string(line_number_) + ": " + std::string(what) + ": '" + shown +
-                   "'");
+  throw InputError(name_ + ":" + std::to_string(line) + ": " + std::string(what) + ": '" + shown + "'");
 }
 
 } // namespace sinter

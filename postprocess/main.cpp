@@ -123,12 +123,13 @@ int run(int argc, char **argv) {
   app.add_flag("--intersect", options.intersect,
                "drop ids missing from a frame or new in it instead of stopping");
   app.add_flag("--timing", timing, "print seconds per frame of each step to standard error");
-  app.add_option("--threads", options.threads, "threads for the neighbour search")
+  app.add_option("--threads", options.threads,
+                 "threads for parsing and the neighbour search (default: cores)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   const auto start_read = Clock::now();
-  sinter::FrameSeries series(dumps);
+  sinter::FrameSeries series(dumps, options.threads);
   sinter::Frame frame;
   Timing t;
   if (!series.next(frame))

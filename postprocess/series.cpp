@@ -4,7 +4,8 @@
 
 namespace sinter {
 
-FrameSeries::FrameSeries(std::vector<std::string> paths) : paths_(std::move(paths)) {}
+FrameSeries::FrameSeries(std::vector<std::string> paths, unsigned threads)
+    : paths_(std::move(paths)), threads_(threads) {}
 
 bool FrameSeries::next(Frame &frame) {
   while (file_ < paths_.size()) {
@@ -15,7 +16,7 @@ bool FrameSeries::next(Frame &frame) {
       return in_order(frame);
     }
     if (!text_)
-      text_.emplace(path);
+      text_.emplace(path, threads_);
     if (text_->next(frame))
       return in_order(frame);
     text_.reset();

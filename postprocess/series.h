@@ -11,7 +11,8 @@ namespace sinter {
 
 class FrameSeries {
 public:
-  explicit FrameSeries(std::vector<std::string> paths);
+  // `threads`: threads for parsing text dumps.
+  explicit FrameSeries(std::vector<std::string> paths, unsigned threads = 1);
 
   // Reads the next frame; false after the last. Throws InputError when the steps go backwards.
   bool next(Frame &frame);
@@ -23,6 +24,7 @@ private:
   std::size_t file_ = 0;
   std::optional<TextDumpReader> text_; // open text file, if any
   std::optional<std::int64_t> last_step_;
+  unsigned threads_;
 };
 
 } // namespace sinter

@@ -176,6 +176,39 @@ TEST(TextReader, ReadsLinesLongerThanTheBufferAndHugeFramesInPieces) {
   EXPECT_EQ(read_text(long_line).at(0).radius[0], 1);
 }
 
+TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
+  Frame f = lattice_frame(100000, 2, 1, 8);
+  f.step = 3;
+  std::string text = dump_text({f, f}, {"id", "type", "x", "y", "z", "ix", "iy", "iz", "radius"});
+  for (unsigned threads : {1u, 2u, 3u}) {
+    TextDumpReader reader(memory_source(text), "mem", threads);
+    Frame g;
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_TRUE(reader.next(g));
+      expect_same_particles(g, f, 0);
+    }
+    EXPECT_FALSE(reader.next(g));
+  }
+  // Bad values at atoms 70000 and 90000 (lines 70010 and 90010): the first one is reported.
+  const auto replace_line = [&](std::size_t number, const std::string &line) {
+    std::size_t begin = 0;
+    for (std::size_t k = 1; k < number; ++k)
+      begin = text.find('\n', begin) + 1;
+    text.replace(begin, text.find('\n', begin) - begin, line);
+  };
+  replace_line(90010, "1 1 0 0 0 0 0 0 bad");
+  replace_line(70010, "1 1 0 0 0 0 0 0 -2");
+  for (unsigned threads : {1u, 2u}) {
+    EXPECT_EQ(error_of([&] {
+                TextDumpReader reader(memory_source(text), "mem", threads);
+                Frame g;
+                reader.next(g);
+              }),
+              "mem:70010: bad value '-2' in column 9: '1 1 0 0 0 0 0 0 -2'")
+        << threads << " threads";
+  }
+}
+
 struct BadInput {
   const char *text;
   const char *message;
