@@ -15,10 +15,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
-#include <vtkRectilinearGrid.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
-#include <vtkXMLRectilinearGridWriter.h>
 
 #include <cmath>
 #include <fstream>
@@ -123,28 +121,13 @@ TEST(VtkReader, ErrorsNameTheFile) {
             }).find(legacy_garbage + ": "),
             std::string::npos);
   // LIGGGHTS writes the box as a rectilinear grid next to the frames: not a frame.
-  const std::string box = (dir / "run_boundingBox_0.vtr").string();
-  vtkNew<vtkRectilinearGrid> grid;
-  grid->SetDimensions(2, 2, 2);
-  vtkNew<vtkDoubleArray> c;
-  c->InsertNextValue(0);
-  c->InsertNextValue(1);
-  grid->SetXCoordinates(c);
-  grid->SetYCoordinates(c);
-  grid->SetZCoordinates(c);
-  vtkNew<vtkXMLRectilinearGridWriter> writer;
-  writer->SetFileName(box.c_str());
-  writer->SetInputData(grid);
-  writer->Write();
-  const std::string renamed = (dir / "run_boundingBox_0.vtp").string();
-  std::filesystem::rename(box, renamed);
+  const std::string box = kData + "/liggghts_periodic_boundingBox_1500.vtk";
   EXPECT_EQ(
       error_of([&] {
         Frame g;
-        read_vtk_frame(renamed, g);
+        read_vtk_frame(box, g);
       }),
-      renamed +
-          ": not a VTK point data set (vtkRectilinearGrid); LIGGGHTS bounding-box files are not frames");
+      box + ": not a VTK point data set (vtkRectilinearGrid); LIGGGHTS bounding-box files are not frames");
 }
 
 TEST(RealLiggghts, TextDumpCoordinationEqualsLiggghtsContactAtom) {
@@ -182,7 +165,7 @@ TEST(RealLiggghts, TextDumpCoordinationEqualsLiggghtsContactAtom) {
   EXPECT_GT(crossed, 0); // image flags were used
 }
 
-TEST(RealLiggghts, VtpFramesHoldTheTextDumpsWrappedPositions) {
+TEST(RealLiggghts, VtkFramesHoldTheTextDumpsWrappedPositions) {
   const auto frames = read_text_file(kData + "/liggghts_periodic.dump");
   for (const auto &[index, name] :
        {std::pair{0, "liggghts_periodic_0.vtp"}, {3, "liggghts_periodic_1500.vtp"}}) {
