@@ -50,6 +50,11 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
         settings_.preconditioner = Preconditioner::Jacobi;
       else
         error->fix_error(FLERR, this, ("preconditioner = " + value + " is not one of mass, jacobi").c_str());
+    } else if (key == "maxOverlapChange") {
+      max_overlap_change_ = force->numeric(FLERR, arg[k + 1]);
+      if (!(max_overlap_change_ >= 0.0) || !std::isfinite(max_overlap_change_))
+        error->fix_error(FLERR, this,
+                         ("maxOverlapChange = " + value + " is outside the accepted range [0, inf)").c_str());
     } else {
       error->fix_error(FLERR, this, ("unknown keyword '" + key + "'").c_str());
     }
@@ -83,6 +88,8 @@ void FixSinterImplicit::init() {
 
 void FixSinterImplicit::gatherContacts() {
   contacts_.clear();
+  geometry_.clear();
+  overlap_.clear();
   const NeighList *list = force->pair->list;
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -111,6 +118,8 @@ void FixSinterImplicit::gatherContacts() {
           tangential_ ? tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
       contact.attraction = sinteringForce(c, g.equivalent_radius, g.neck_radius);
       contacts_.push_back(contact);
+      geometry_.push_back(g);
+      overlap_.push_back(radsum - r);
     }
   }
 }
@@ -171,6 +180,9 @@ void FixSinterImplicit::initial_integrate(int) {
     error->all(FLERR, out.str().c_str());
   }
 
+  solver_comm.updateGhosts(velocity_.data());
+  checkOverlapChanges(dt);
+
   for (int i = 0; i < nlocal; ++i)
     for (int k = 0; k < 3; ++k) {
       atom->v[i][k] = velocity_[kDofsPerParticle * i + k];
@@ -178,6 +190,22 @@ void FixSinterImplicit::initial_integrate(int) {
       atom->x[i][k] += dt * atom->v[i][k];
     }
   simulated_time_ += dt;
+}
+
+void FixSinterImplicit::checkOverlapChanges(double dt) {
+  if (max_overlap_change_ <= 0.0)
+    return;
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const DashpotContact &c = contacts_[k];
+    const double *vi = &velocity_[kDofsPerParticle * c.i], *vj = &velocity_[kDofsPerParticle * c.j];
+    double vn = 0.0;
+    for (int d = 0; d < 3; ++d)
+      vn += (vi[d] - vj[d]) * c.normal[d];
+    const double ratio = overlapChangeRatio(vn, dt, overlap_[k], geometry_[k].equivalent_radius);
+    if (ratio > max_overlap_change_)
+      reportOverlapJump(lmp, "fix sinter/implicit", atom->tag[c.i], atom->tag[c.j], false, ratio,
+                        max_overlap_change_, overlap_[k], geometry_[k].equivalent_radius, dt);
+  }
 }
 
 double FixSinterImplicit::compute_vector(int index) {

@@ -1,9 +1,12 @@
 // fix ID all sinter/implicit [tolerance T] [maxIterations N] [preconditioner mass|jacobi]
+//                            [maxOverlapChange X]
 //
 // Fully implicit, quasi-static integration of a sintering packing, replacing fix nve/sphere:
 // every step solves (M/dt + C) v_new = M v/dt + F_s(x) for all velocities and angular velocities
 // (quasi_static_solver.h) over the contacts of pair_style gran model sintering, then moves the
 // particles by dt v_new. With real masses (massScaling 1) it is the massless limit of Eqs. (2a)-(2b).
+// A step that would change an overlap by more than X (default 1) times max(h, 0.01 R*) stops the run
+// (sintering_liggghts.h reportOverlapJump); X = 0 switches the check off.
 // Global vector for thermo output: [1] CG iterations of the last step, [2] force evaluations so far
 // (products with C, plus the pair style's own evaluation each step), [3] last relative residual,
 // [4] simulated time since the fix was defined, [5] time step.
@@ -34,11 +37,15 @@ public:
 private:
   void gatherContacts();
   void foldGhosts(double *vector);
+  void checkOverlapChanges(double dt);
 
   Parameters parameters_;
   SolverSettings settings_;
   bool tangential_ = false;
   std::vector<DashpotContact> contacts_;
+  std::vector<ContactGeometry> geometry_; // R* and neck of each contact, and below its overlap
+  std::vector<double> overlap_;
+  double max_overlap_change_ = 1.0;
   std::vector<double> velocity_;
   std::vector<double> mass_over_dt_;
   double *comm_vector_ = nullptr;

@@ -1,5 +1,6 @@
 // LIGGGHTS normal model `sintering`: Eq. (2a) of Wang & Chen (2012) through sintering_law.h.
 //   pair_style gran model sintering tangential ... [implicitDashpot on|off] [stabilityCheck on|off]
+//                                                  [maxOverlapChange X]
 #ifndef NORMAL_MODEL_SINTERING_H
 #define NORMAL_MODEL_SINTERING_H
 
@@ -50,6 +51,14 @@ public:
     const double fn = (-dashpot * sidata.vn - sinteringForce(c, g.equivalent_radius, g.neck_radius)) *
                       state_.gain(dashpot, dt, mass);
     sidata.Fn = fn;
+
+    // The overlap rate after this step's kick of the pair alone, dh/dt = -(vn + dt fn / meff).
+    const double overlap_rate = -(sidata.vn + dt * fn / sidata.meff);
+    const double ratio = overlapChangeRatio(overlap_rate, dt, sidata.deltan, g.equivalent_radius);
+    if (state_.jumps(ratio))
+      liggghts::reportOverlapJump(lmp, "sintering", atom->tag[sidata.i],
+                                  sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall, ratio,
+                                  state_.max_overlap_change, sidata.deltan, g.equivalent_radius, dt);
 
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
     for (int k = 0; k < 3; ++k) {

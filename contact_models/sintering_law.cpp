@@ -50,6 +50,10 @@ double tangentialDashpot(const Coefficients &c, double equivalent_radius, double
   return c.tangentialViscosity * neck_radius * neck_radius * equivalent_radius * equivalent_radius;
 }
 
+double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius) {
+  return std::fabs(overlap_rate) * dt / std::max(overlap, kOverlapFloor * equivalent_radius);
+}
+
 double stabilityNumber(double dashpot, double dt, double mass) { return dashpot * dt / mass; }
 
 double implicitFactor(double dashpot, double dt, double mass) {

@@ -59,6 +59,14 @@ double normalDashpot(const Coefficients &c, double neck_radius);
 // eta c_t = eta pi a^2 R*^2 / (8 Delta_b), Eq. (2b).
 double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius);
 
+// Overlaps below this fraction of R* count as this much when judging how fast an overlap changes, so
+// that a contact that just formed (h -> 0) is judged by its absolute change.
+inline constexpr double kOverlapFloor = 0.01;
+
+// |dh/dt| dt / max(h, kOverlapFloor R*): how much a contact's overlap changes in one step, relative to
+// itself. Far above 1 the step jumps over the neck kinetics (its error grows like this ratio).
+double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius);
+
 // Dimensionless c dt / m of a dashpot c acting on the mass m over a step dt.
 double stabilityNumber(double dashpot, double dt, double mass);
 // Factor 1 / (1 + c dt / m) that turns the explicit dashpot force F - c v into the force of the

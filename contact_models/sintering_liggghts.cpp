@@ -171,6 +171,7 @@ int ContactCounts::at(int atom_index) const {
 void ModelState::registerSettings(Settings &settings) {
   settings.registerOnOff("implicitDashpot", implicit, true);
   settings.registerOnOff("stabilityCheck", stability_check, true);
+  settings.registerDoubleSetting("maxOverlapChange", max_overlap_change, 1.0);
 }
 
 void ModelState::connect(const char *caller, bool tangential) {
@@ -203,6 +204,19 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
       << "). Stable here: massScaling >= " << mass_scaling * ratio / kExplicitStabilityLimit
       << " (the densities scaled accordingly) or timestep <= " << kExplicitStabilityLimit * mass / dashpot
       << " s; the neck keeps growing, so allow a margin, or use 'implicitDashpot on'";
+  lmp->error->one(FLERR, out.str().c_str());
+}
+
+void reportOverlapJump(LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall, double ratio,
+                       double limit, double overlap, double equivalent_radius, double dt) {
+  std::ostringstream out;
+  out << who << ": the overlap of the contact of atom " << atom_i << " with " << (wall ? "a wall" : "atom ")
+      << (wall ? "" : std::to_string(atom_j)) << " would change by " << ratio << " times max(h, "
+      << kOverlapFloor << " R*) in one step (h = " << overlap << " m, R* = " << equivalent_radius
+      << " m, dt = " << dt << " s), more than maxOverlapChange = " << limit
+      << ": the time step jumps over the neck kinetics (a new contact, or too small a mass). Choose timestep "
+         "<= "
+      << dt * limit / ratio << " s, fix sinter/adapt for an adaptive time step, or a larger massScaling";
   lmp->error->one(FLERR, out.str().c_str());
 }
 

@@ -76,7 +76,8 @@ private:
 };
 
 // What both sintering models hold: parameters, contact counts and the integrator settings
-//   implicitDashpot on|off (default on), stabilityCheck on|off (default on).
+//   implicitDashpot on|off (default on), stabilityCheck on|off (default on),
+//   maxOverlapChange X (default 1; 0 switches the check off).
 class ModelState {
 public:
   explicit ModelState(LAMMPS_NS::LAMMPS *lmp) : parameters(lmp), contacts(lmp) {}
@@ -86,11 +87,14 @@ public:
   double gain(double dashpot, double dt, double mass) const;
   // True when the explicit dashpot is checked and beyond its stability limit.
   bool unstable(double dashpot, double dt, double mass) const;
+  // True when the overlap would change in one step by more than maxOverlapChange (overlapChangeRatio).
+  bool jumps(double ratio) const { return max_overlap_change > 0.0 && ratio > max_overlap_change; }
 
   Parameters parameters;
   ContactCounts contacts;
   bool implicit = true;
   bool stability_check = true;
+  double max_overlap_change = 1.0;
 };
 
 // R* and the Coble neck of a contact (sintering_law.h); a wall is the limit R2 -> infinity.
@@ -105,6 +109,11 @@ ContactGeometry contactGeometry(const Coefficients &c, bool wall, double radius_
 // the smallest stable mass scaling and largest time step.
 void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall,
                            double dashpot, double dt, double mass, double mass_scaling, double neck_ratio);
+
+// Stops the run when a contact's overlap would change in one step by more than `limit` times
+// max(h, kOverlapFloor R*), with the largest time step that would not.
+void reportOverlapJump(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall,
+                       double ratio, double limit, double overlap, double equivalent_radius, double dt);
 
 } // namespace liggghts
 } // namespace sintering

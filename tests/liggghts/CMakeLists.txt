@@ -57,6 +57,12 @@ endforeach()
 two_sphere_test(explicit_equal_950C radius1 30e-6 radius2 30e-6 temperature 1223.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 4e5 integrator explicit)
 two_sphere_test(explicit_unequal_1050C radius1 20e-6 radius2 35e-6 temperature 1323.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 2e5 integrator explicit)
 
+# Every factor at its extremes: each run finishes inside its error bound or is refused with advice.
+add_test(NAME extremes.two_spheres
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/extremes.sh $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check> ${CASES}
+                 ${WORK}/extremes)
+set_tests_properties(extremes.two_spheres PROPERTIES LABELS liggghts TIMEOUT 900)
+
 # Refusals: LIGGGHTS must stop with a message naming the parameter, the value and the range.
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
 set(TWO_SPHERES -in ${CASES}/two_spheres/in.two_spheres -log none -echo none -var cases ${CASES} -var tend 100 -var out two_spheres.csv)
