@@ -8,13 +8,16 @@
 #     --regimes LIST     comma-separated, default qs,inertia:
 #                          qs       quasi-static ("massless") limit: implicit dashpot, dt = 5 s scaled with the
 #                                   time unit tau ~ R^4/Delta_b(T), beta = 6.25e14 (dt/5 s)^2 (22 um/R)^3
+#                                   (bounds the first-step overlap jump of a new contact to ~0.01 R; the
+#                                   model's maxOverlapChange check is set to 2 so that rare contacts just
+#                                   above that bound do not stop the run; docs/cases.md)
 #                          inertia  same dt, beta = 1e19 for every case (one beta for all, as in the paper),
 #                                   implicit dashpot: inertial lag ~10 % at 22 um / 1050 C, less for larger
 #                                   R and lower T
 #                          explicit as inertia but with the paper's explicit dashpot (stops with an error
 #                                   where c dt / m > 2)
 #                          paper    beta = 1e12, dt = 1 s (the paper's), implicit dashpot (explicit is unstable
-#                                   at once); capped at 400000 steps
+#                                   at once), default maxOverlapChange 1 (which stops it); capped at 400000 steps
 #     --jobs N           LIGGGHTS processes side by side (default: number of cores)
 #     --results DIR      default results/ in the repository (gitignored)
 #     --dry-run          list the runs, run nothing
@@ -23,8 +26,9 @@
 #
 # Layout: DIR/packings/KEY/pack.restart (+ .txt summary), DIR/runs/REGIME/NAME/{sinter.dump,vtk/,
 # densification.csv,summary.txt,post.csv}, DIR/FIGURE/REGIME.csv (all curves of the figure, first column
-# the curve label) and DIR/FIGURE/*.png. Needs build/bin/liggghts-sinter; sinter-post from build/bin or
-# /work/build-post/bin (or $SINTER_POST); PNGs with gnuplot.
+# the curve label) and DIR/FIGURE/REGIME/*.png (postprocess/plot; scripts/sweep_plot.sh if it is missing).
+# Needs build/bin/liggghts-sinter; sinter-post from build/bin or /work/build-post/bin (or $SINTER_POST);
+# PNGs with gnuplot.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 liggghts=${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}
@@ -35,6 +39,20 @@ find_post() {
     [[ -n $p && -x $p ]] && { echo "$p"; return; }
   done
   command -v sinter-post || true
+}
+
+# sinter-post on one run directory, unless its post.csv is complete (one row per dumped frame). With
+# --intersect: spheres lost by the run (leaving the box) are dropped from the measures; their number is
+# written to DIR/lost.txt.
+postprocess_run() {
+  local dir=$1 post dt frames rows
+  post=$(find_post); [[ -n $post && -s $dir/sinter.dump ]] || return 0
+  frames=$(grep -c '^ITEM: TIMESTEP' "$dir/sinter.dump")
+  rows=$(($( (cat "$dir/post.csv" 2> /dev/null || true) | wc -l) - 1))
+  [[ $rows == "$frames" ]] && return 0
+  dt=$(sed -n 's/.* dt=\([^ ]*\) .*/\1/p' "$dir/summary.txt")
+  "$post" --intersect --csv "$dir/post.csv" --dt "$dt" "$dir/sinter.dump" 2> "$dir/post.err" || return 0
+  awk -F, 'NR == 2 { n0 = $3 } END { print n0 - $3 }' "$dir/post.csv" > "$dir/lost.txt"
 }
 
 # ---------------------------------------------------------------- one job (called through xargs)
@@ -68,9 +86,7 @@ if [[ ${1:-} == --job ]]; then
   start=$(date +%s)
   if stdbuf -oL "$liggghts" -in "$root/cases/sinter/in.sinter" -var cases "$root/cases" -var packfile "$pack" \
       -var out "$dir" "$@" -log "$dir/log.liggghts" > "$dir/screen.txt" 2>&1; then
-    post=$(find_post)
-    dt=$(sed -n 's/.* dt=\([^ ]*\) .*/\1/p' "$dir/summary.txt")
-    if [[ -n $post ]]; then "$post" --csv "$dir/post.csv" --dt "$dt" "$dir/sinter.dump" 2> "$dir/post.err" || true; fi
+    postprocess_run "$dir"
     done_count=$(find "$results/runs" -name summary.txt | wc -l)
     echo "done     $regime/$name ($(($(date +%s) - start)) s, $done_count runs done): $(cat "$dir/summary.txt" | cut -d' ' -f1-3)"
   else
@@ -116,18 +132,18 @@ s1key() { echo "s1_n${n1}_seed$1"; }
 s1args() { echo "-var natoms $n1 -var seed $1"; }
 for fig in "${figures[@]}"; do
   case $fig in
-    fig3) for r in 22 30 40 50; do add fig3 "R=${r}um" "$(s1key 10007)" system1 "$(s1args 10007)" ${r}e-6 1323.15 0.001; done ;;
-    fig4) for r in 22 30 40 50 60 70; do add fig4 "R=${r}um" "$(s1key 10007)" system1 "$(s1args 10007)" ${r}e-6 1323.15 0.001; done ;;
-    fig5|fig6) for e in 0.001 0.01 0.05 0.1 0.4 0.8 2; do add fig5 "eta=$e" "$(s1key 10007)" system1 "$(s1args 10007)" 22e-6 1323.15 $e; done ;;
-    fig7) for e in 0 0.001 0.01 0.1 0.2; do add fig7 "eta=$e" "$(s1key 10007)" system1 "$(s1args 10007)" 50e-6 1323.15 $e; done ;;
-    fig8) for e in 0.01 0.1 0.2 2; do add fig8 "eta=$e" "$(s1key 10007)" system1 "$(s1args 10007)" 22e-6 1323.15 $e; done ;;
-    fig9|fig10) for t in 850 950 1050; do add fig9 "T=${t}C" "$(s1key 10007)" system1 "$(s1args 10007)" 22e-6 $(awk -v t=$t 'BEGIN{print t+273.15}') 0.001; done ;;
+    fig3) for r in 22 30 40 50; do add fig3 "R ${r} um" "$(s1key 10007)" system1 "$(s1args 10007)" ${r}e-6 1323.15 0.001; done ;;
+    fig4) for r in 22 30 40 50 60 70; do add fig4 "R ${r} um" "$(s1key 10007)" system1 "$(s1args 10007)" ${r}e-6 1323.15 0.001; done ;;
+    fig5|fig6) for e in 0.001 0.01 0.05 0.1 0.4 0.8 2; do add fig5 "eta $e" "$(s1key 10007)" system1 "$(s1args 10007)" 22e-6 1323.15 $e; done ;;
+    fig7) for e in 0 0.001 0.01 0.1 0.2; do add fig7 "eta $e" "$(s1key 10007)" system1 "$(s1args 10007)" 50e-6 1323.15 $e; done ;;
+    fig8) for e in 0.01 0.1 0.2 2; do add fig8 "eta $e" "$(s1key 10007)" system1 "$(s1args 10007)" 22e-6 1323.15 $e; done ;;
+    fig9|fig10) for t in 850 950 1050; do add fig9 "T ${t} C" "$(s1key 10007)" system1 "$(s1args 10007)" 22e-6 $(awk -v t=$t 'BEGIN{print t+273.15}') 0.001; done ;;
     fig11) for s in "${seeds[@]}"; do add fig11 "packing $s" "$(s1key $s)" system1 "$(s1args $s)" 40e-6 1323.15 0.001; done ;;
     fig12) for sd in 0.02 0.06 0.08; do for s in "${seeds[@]}"; do
-             add fig12 "sd=$sd seed $s" "s2_n${n2}_sd${sd}_seed$s" system2 "-var natoms $n2 -var spread $sd -var seed $s" 22e-6 1323.15 0.4
+             add fig12 "sd $sd seed $s" "s2_n${n2}_sd${sd}_seed$s" system2 "-var natoms $n2 -var spread $sd -var seed $s" 22e-6 1323.15 0.4
            done; done ;;
     fig13) for phi in 0.50 0.52 0.56 0.60; do for s in "${seeds[@]}"; do
-             add fig13 "phi=$phi seed $s" "s3_n${n3}_phi${phi}_seed$s" system3 "-var natoms $n3 -var fraction $phi -var seed $s" 22e-6 1323.15 0.2
+             add fig13 "phi $phi seed $s" "s3_n${n3}_phi${phi}_seed$s" system3 "-var natoms $n3 -var fraction $phi -var seed $s" 22e-6 1323.15 0.2
            done; done ;;
   esac
 done
@@ -139,11 +155,11 @@ regime_args() { # REGIME R T
     db = 1.18e-29 * 5.12e-15 * exp(-1.05e5 / (Rgas * T)) / (kB * T)
     db0 = 1.18e-29 * 5.12e-15 * exp(-1.05e5 / (Rgas * 1323.15)) / (kB * 1323.15)
     dt = 5 * (R / 22e-6)^4 * db0 / db
-    beta = 6.25e14 * (dt / 5)^2 * (22e-6 / R)^3; integ = "implicit"; maxs = 2000000; ev = every
+    beta = 6.25e14 * (dt / 5)^2 * (22e-6 / R)^3; integ = "implicit"; maxs = 2000000; ev = every; moc = 2
     if (reg == "inertia") beta = 1e19
     if (reg == "explicit") { beta = 1e19; integ = "explicit" }
-    if (reg == "paper") { beta = 1e12; dt = 1; maxs = 400000; ev = every * 5 }
-    printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s\n", dt, beta, integ, maxs, ev, endDens
+    if (reg == "paper") { beta = 1e12; dt = 1; maxs = 400000; ev = every * 5; moc = 1 }
+    printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s -var maxOverlapChange %g\n", dt, beta, integ, maxs, ev, endDens, moc
   }'
 }
 
@@ -177,21 +193,34 @@ start=$(date +%s)
 xargs -P "$jobs" -L 1 "$0" --job < "$jobfile"
 echo "sweep: sintering finished in $(($(date +%s) - start)) s"
 
-# ---------------------------------------------------------------- figure CSVs and plots
+# ---------------------------------------------------------------- post-processing, figure CSVs and plots
 post=$(find_post)
 [[ -n $post ]] || echo "sweep: sinter-post not found: no variance/theta CSVs (densification.csv per run only)"
+while read -r _ reg name _; do
+  [[ -s $results/runs/$reg/$name/summary.txt ]] && postprocess_run "$results/runs/$reg/$name"
+done < "$jobfile"
+lost=$(cat "$results"/runs/*/*/lost.txt 2> /dev/null | awk '$1 > 0 { n++; s += $1 } END { printf "%d runs lost %d spheres", n, s }')
+echo "sweep: $lost (they left the box; dropped from the measures)"
 for fig in $(printf '%s\n' "${figures[@]}" | sed 's/^fig6$/fig5/; s/^fig10$/fig9/' | sort -u); do
   mkdir -p "$results/$fig"
   for reg in "${regime_list[@]}"; do
-    out=$results/$fig/$reg.csv
+    out=$results/$fig/$reg.csv curves=()
     echo "label,step,time,n,densification,variance,theta_mean_deg,coordination_mean" > "$out"
     for line in "${plan[@]}"; do
       IFS='|' read -r f label key system pargs r t e <<< "$line"
       [[ $f == "$fig" ]] || continue
       csv=$results/runs/$reg/$(runname "$r" "$t" "$key" "$e")/post.csv
-      [[ -s $csv ]] && awk -v l="$label" 'NR > 1 { print l "," $0 }' "$csv" >> "$out"
+      [[ -s $csv ]] || continue
+      awk -v l="$label" 'NR > 1 { print l "," $0 }' "$csv" >> "$out"
+      curves+=("$label=$csv")
     done
-    "$root/scripts/sweep_plot.sh" "$fig" "$out" "$results/$fig/$reg" "$reg" || echo "sweep: plotting $fig $reg failed"
+    ((${#curves[@]})) || continue
+    if [[ -x $root/postprocess/plot ]]; then
+      "$root/postprocess/plot" -o "$results/$fig/$reg" --title "$fig, regime $reg" "${curves[@]}" > /dev/null \
+        || echo "sweep: postprocess/plot failed for $fig $reg"
+    else
+      "$root/scripts/sweep_plot.sh" "$fig" "$out" "$results/$fig/$reg" "$reg" > /dev/null || echo "sweep: plotting $fig $reg failed"
+    fi
   done
-  echo "sweep: $fig -> $(ls "$results/$fig" | tr '\n' ' ')"
+  echo "sweep: $fig -> $(cd "$results/$fig" && ls -d -- * */*.png 2>/dev/null | tr '\n' ' ')"
 done
