@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -49,31 +50,41 @@ Undefined values are empty fields. Without --csv and --vtk the CSV goes to stand
 struct Timing {
   double read = 0, reference = 0, csv = 0, vtk = 0;
   sinter::StepTimes steps;
+
+  // The rows of the --timing table.
+  std::vector<std::pair<const char *, double>> rows() const {
+    const sinter::StepTimes &s = steps;
+    return {{"read+parse", read},
+            {"reference pairs", reference},
+            {"map ids", s.ids},
+            {"volume", s.volume},
+            {"variance", s.variance},
+            {"theta", s.theta},
+            {"coordination", s.coordination},
+            {"particle fields", s.fields},
+            {"analysis (sum of steps)", s.ids + s.volume + s.variance + s.theta + s.coordination + s.fields},
+            {"vtk output", vtk},
+            {"csv output", csv}};
+  }
 };
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void print_timing(const Timing &t, std::size_t frames, std::size_t particles) {
-  const double f = static_cast<double>(std::max<std::size_t>(frames, 1));
-  const std::pair<const char *, double> rows[] = {{"read+parse", t.read},
-                                                  {"reference (first frame)", t.reference},
-                                                  {"map ids", t.steps.ids},
-                                                  {"volume", t.steps.volume},
-                                                  {"variance", t.steps.variance},
-                                                  {"theta", t.steps.theta},
-                                                  {"coordination", t.steps.coordination},
-                                                  {"particle fields", t.steps.fields},
-                                                  {"vtk output", t.vtk},
-                                                  {"csv output", t.csv}};
-  std::fprintf(stderr, "timing: %zu frames, %zu particles in the first frame; seconds per frame\n", frames,
-               particles);
-  for (const auto &[name, seconds] : rows)
-    std::fprintf(stderr, "  %-24s %10.4f\n", name, seconds / f);
-  const double analysis =
-      t.steps.ids + t.steps.volume + t.steps.variance + t.steps.theta + t.steps.coordination + t.steps.fields;
-  std::fprintf(stderr, "  %-24s %10.4f\n", "analysis (sum of steps)", analysis / f);
+// Seconds of the first frame (which also sets up the reference and the first contact search) and the
+// mean of the later ones.
+void print_timing(const Timing &first, const Timing &total, std::size_t frames, std::size_t particles) {
+  std::fprintf(stderr, "timing: %zu frames, %zu particles in the first frame; seconds\n", frames, particles);
+  std::fprintf(stderr, "  %-24s %12s %20s\n", "step", "first frame", "later frames (mean)");
+  const auto a = first.rows(), b = total.rows();
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    std::fprintf(stderr, "  %-24s %12.4f", a[k].first, a[k].second);
+    if (frames > 1)
+      std::fprintf(stderr, " %20.4f\n", (b[k].second - a[k].second) / static_cast<double>(frames - 1));
+    else
+      std::fprintf(stderr, " %20s\n", "-");
+  }
 }
 
 // "\r"-updated status line, at most a few times per second, only on a terminal.
@@ -122,7 +133,8 @@ int run(int argc, char **argv) {
   app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");
   app.add_flag("--intersect", options.intersect,
                "drop ids missing from a frame or new in it instead of stopping");
-  app.add_flag("--timing", timing, "print seconds per frame of each step to standard error");
+  app.add_flag("--timing", timing,
+               "print the seconds of each step (first frame, later frames) to standard error");
   app.add_option("--threads", options.threads,
                  "threads for parsing and the neighbour search (default: cores)")
       ->check(CLI::PositiveNumber);
@@ -131,7 +143,7 @@ int run(int argc, char **argv) {
   const auto start_read = Clock::now();
   sinter::FrameSeries series(dumps, options.threads);
   sinter::Frame frame;
-  Timing t;
+  Timing t, first_frame;
   if (!series.next(frame))
     throw sinter::InputError(dumps.front() + ": no frames");
   t.read += seconds_since(start_read);
@@ -180,6 +192,8 @@ int run(int argc, char **argv) {
       t.vtk += seconds_since(start);
     }
     progress.update(frames, frame);
+    if (frames == 1)
+      first_frame = t;
     const auto start = Clock::now();
     more = series.next(frame);
     t.read += seconds_since(start);
@@ -189,7 +203,7 @@ int run(int argc, char **argv) {
   if (csv && !csv->flush())
     throw sinter::InputError(csv_path + ": cannot write");
   if (timing)
-    print_timing(t, frames, particles);
+    print_timing(first_frame, t, frames, particles);
   return 0;
 }
 

@@ -6,15 +6,17 @@
 #
 # Defaults: build, 1000000 particles, 4 frames, 5 repetitions, work dir /tmp/sinter-post-bench. The series
 # (LIGGGHTS-like columns id type x y z ix iy iz vx vy vz fx fy fz radius, 6 significant digits, ~130 MB
-# per frame) is written once by build/bin/sinter-post-gen and kept for later runs. Reports medians over
-# the repetitions; the file stays in the page cache, so `cat` measures memory bandwidth, not the disk.
+# per frame; each frame shrunk by 1 % and jittered) is written once by sinter-post-gen and kept. Reports
+# medians over the repetitions of sinter-post --timing: the first frame (which also finds the reference
+# pairs and the first contact candidates) and the mean of the later frames. The file stays in the page
+# cache, so `cat` measures memory bandwidth, not the disk.
 set -euo pipefail
 
 build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench
 while getopts "b:n:f:r:w:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) particles=$OPTARG ;; f) frames=$OPTARG ;; r) reps=$OPTARG ;; w) work=$OPTARG ;;
-    *) sed -n '2,10s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    *) sed -n '2,12s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
   esac
 done
 post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
@@ -22,38 +24,37 @@ post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
 mkdir -p "$work"
 dump=$work/series_${particles}_${frames}.dump
 [[ -s $dump ]] || { echo "generating $dump ..."; "$gen" "$particles" "$frames" "$dump"; }
-bytes=$(stat -c %s "$dump")
+per_frame_mb=$(awk -v b="$(stat -c %s "$dump")" -v f="$frames" 'BEGIN {print b / f / 1e6}')
 
-median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-now() { date +%s.%N; }
-
-declare -A samples
-steps=("read+parse" "map ids" "volume" "variance" "theta" "coordination" "analysis (sum of steps)"
-       "reference (first frame)")
-cat "$dump" > /dev/null # warm the page cache
+median() { tr ' ' '\n' | grep . | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+steps=("read+parse" "reference pairs" "map ids" "volume" "variance" "theta" "coordination"
+       "analysis (sum of steps)")
+declare -A first later
+cat_samples=""
+cat "$dump" > /dev/null # into the page cache
 for ((r = 0; r < reps; ++r)); do
-  t0=$(now); cat "$dump" > /dev/null; t1=$(now)
-  samples[cat]+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
+  t0=$(date +%s.%N); cat "$dump" > /dev/null; t1=$(date +%s.%N)
+  cat_samples+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
   "$post" "$dump" --timing --csv "$work/out.csv" 2> "$work/timing.txt"
   for step in "${steps[@]}"; do
-    value=$(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $NF}' "$work/timing.txt")
-    samples[$step]+="$value "
+    read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt")
+    first[$step]+="$a " later[$step]+="$b "
   done
 done
 
-printf 'sinter-post benchmark: %d particles, %d frames, %.0f MB per frame, median of %d runs, %s\n' \
-  "$particles" "$frames" "$(awk -v b="$bytes" -v f="$frames" 'BEGIN {print b / f / 1e6}')" "$reps" \
-  "$(nproc) cores"
-printf '  %-26s %12s %12s\n' "step" "s per frame" "MB/s"
-row() {
-  local m; m=$(tr ' ' '\n' <<< "${samples[$1]}" | grep . | median)
-  printf '  %-26s %12.4f %12s\n' "$1" "$m" "${2:+$(awk -v b="$bytes" -v f="$frames" -v t="$m" 'BEGIN {printf "%.0f", b / f / t / 1e6}')}"
-  eval "median_${3:-x}=$m"
-}
-row cat mbs cat
+cat_time=$(median <<< "$cat_samples")
+printf 'sinter-post benchmark: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s\n' \
+  "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf '  %-26s %12s %14s %10s\n' "seconds per frame" "first frame" "later frames" "MB/s"
+printf '  %-26s %12s %14.4f %10.0f\n' "cat FILE > /dev/null" "" "$cat_time" \
+  "$(awk -v m="$per_frame_mb" -v t="$cat_time" 'BEGIN {print m / t}')"
 for step in "${steps[@]}"; do
-  case $step in read+parse) row "$step" mbs parse ;; analysis*) row "$step" "" analysis ;; *) row "$step" ;; esac
+  f=$(median <<< "${first[$step]}") l=$(median <<< "${later[$step]}")
+  mbs=""
+  [[ $step == read+parse ]] && mbs=$(awk -v m="$per_frame_mb" -v t="$l" 'BEGIN {printf "%.0f", m / t}') parse=$l
+  [[ $step == analysis* ]] && analysis=$l
+  printf '  %-26s %12.4f %14.4f %10s\n' "$step" "$f" "$l" "$mbs"
 done
-awk -v c="$median_cat" -v p="$median_parse" -v a="$median_analysis" 'BEGIN {
-  printf "  parse speed / raw read speed: %.3f (goal >= 0.333)\n", c / p
-  printf "  analysis time / parse time:   %.3f (goal <= 1)\n", a / p }'
+awk -v c="$cat_time" -v p="$parse" -v a="$analysis" 'BEGIN {
+  printf "  later frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", c / p
+  printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p }'
