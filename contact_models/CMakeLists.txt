@@ -32,3 +32,10 @@ target_link_libraries(liggghts_sintering PRIVATE sintering_law liggghts_api)
 target_compile_options(liggghts_sintering PRIVATE ${SINTER_WARNINGS})
 # Hidden visibility keeps the plugin's copies of LIGGGHTS' inline templates from overriding the library's.
 set_target_properties(liggghts_sintering PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# Link-time optimisation lets the per-contact code of the law inline into the LIGGGHTS adapters.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT SINTER_IPO_SUPPORTED OUTPUT SINTER_IPO_MESSAGE LANGUAGES CXX)
+if(SINTER_IPO_SUPPORTED)
+  set_property(TARGET sintering_law liggghts-sinter liggghts_sintering PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
+endif()

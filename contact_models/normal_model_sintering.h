@@ -24,7 +24,7 @@ public:
   double stressStrainExponent() { return 1.0; }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {
-    if (!wall_)
+    if (!wall_ && state_.needsContactCounts())
       state_.contacts.count();
   }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}

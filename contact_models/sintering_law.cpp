@@ -25,53 +25,6 @@ Coefficients makeCoefficients(const Material &material, double temperature) {
   return c;
 }
 
-double equivalentRadius(double radius1, double radius2) {
-  return 2.0 * radius1 * radius2 / (radius1 + radius2);
-}
-
-double wallEquivalentRadius(double radius) { return 2.0 * radius; }
-
-double neckRadius(const Coefficients &c, double equivalent_radius, double overlap) {
-  if (overlap <= 0.0)
-    return 0.0;
-  return std::min(std::sqrt(2.0 * equivalent_radius * overlap), c.maxNeckRatio * equivalent_radius);
-}
-
-double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius) {
-  return c.radiusDriving * equivalent_radius + c.neckDriving * neck_radius;
-}
-
-double normalDashpot(const Coefficients &c, double neck_radius) {
-  const double a2 = neck_radius * neck_radius;
-  return c.normalViscosity * a2 * a2;
-}
-
-double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius) {
-  return c.tangentialViscosity * neck_radius * neck_radius * equivalent_radius * equivalent_radius;
-}
-
-double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius) {
-  return std::fabs(overlap_rate) * dt / std::max(overlap, kOverlapFloor * equivalent_radius);
-}
-
-double stabilityNumber(double dashpot, double dt, double mass) { return dashpot * dt / mass; }
-
-double implicitFactor(double dashpot, double dt, double mass) {
-  return 1.0 / (1.0 + stabilityNumber(dashpot, dt, mass));
-}
-
-double contactMass(double effective_mass, int contacts_i, int contacts_j) {
-  return effective_mass / std::max({contacts_i, contacts_j, 1});
-}
-
-double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j, double lever_arm) {
-  const double l2 = lever_arm * lever_arm;
-  double inverse = 1.0 / mass_i + l2 / inertia_i;
-  if (mass_j > 0.0)
-    inverse += 1.0 / mass_j + l2 / inertia_j;
-  return 1.0 / inverse;
-}
-
 void CoefficientTable::setMaterials(int ntypes, std::vector<Material> materials) {
   stride_ = ntypes + 1;
   materials_ = std::move(materials);

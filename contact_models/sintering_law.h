@@ -10,6 +10,8 @@
 #ifndef SINTERING_LAW_H
 #define SINTERING_LAW_H
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace sintering {
@@ -46,18 +48,18 @@ double diffusionParameter(const Material &material, double temperature);
 Coefficients makeCoefficients(const Material &material, double temperature);
 
 // R* = 2 R1 R2 / (R1 + R2) (Sect. 2.2).
-double equivalentRadius(double radius1, double radius2);
+inline double equivalentRadius(double radius1, double radius2);
 // R* of a sphere on a flat wall, the limit R2 -> infinity.
-double wallEquivalentRadius(double radius);
+inline double wallEquivalentRadius(double radius);
 
 // Coble neck a = sqrt(2 R* h), capped at R* sin(psi/2); zero for h <= 0.
-double neckRadius(const Coefficients &c, double equivalent_radius, double overlap);
+inline double neckRadius(const Coefficients &c, double equivalent_radius, double overlap);
 // F_s = pi gamma_s [4 R* (1 - cos(psi/2)) + a sin(psi/2)], the attraction of Eq. (2a).
-double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius);
+inline double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius);
 // c_n = pi a^4 / (8 Delta_b), Eq. (2a).
-double normalDashpot(const Coefficients &c, double neck_radius);
+inline double normalDashpot(const Coefficients &c, double neck_radius);
 // eta c_t = eta pi a^2 R*^2 / (8 Delta_b), Eq. (2b).
-double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius);
+inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius);
 
 // Overlaps below this fraction of R* count as this much when judging how fast an overlap changes, so
 // that a contact that just formed (h -> 0) is judged by its absolute change.
@@ -65,22 +67,61 @@ inline constexpr double kOverlapFloor = 0.01;
 
 // |dh/dt| dt / max(h, kOverlapFloor R*): how much a contact's overlap changes in one step, relative to
 // itself. Far above 1 the step jumps over the neck kinetics (its error grows like this ratio).
-double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius);
+inline double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius);
 
 // Dimensionless c dt / m of a dashpot c acting on the mass m over a step dt.
-double stabilityNumber(double dashpot, double dt, double mass);
+inline double stabilityNumber(double dashpot, double dt, double mass);
 // Factor 1 / (1 + c dt / m) that turns the explicit dashpot force F - c v into the force of the
 // implicit (backward Euler) kick of the same step: v_new = (v + dt F / m) / (1 + c dt / m).
-double implicitFactor(double dashpot, double dt, double mass);
+inline double implicitFactor(double dashpot, double dt, double mass);
 
 // Share of the pair's effective mass that one contact may use when particles i and j carry
 // zi and zj contacts: meff / max(zi, zj, 1). Bounds the Gershgorin sum of c dt / m over all
 // contacts of a particle, so that a particle with Z contacts stays stable.
-double contactMass(double effective_mass, int contacts_i, int contacts_j);
+inline double contactMass(double effective_mass, int contacts_i, int contacts_j);
 
 // Effective mass of the sliding mode of a contact whose tangential force acts at the lever arm l
 // from both centres: 1/m = 1/m_i + 1/m_j + l^2/I_i + l^2/I_j (a wall has 1/m_j = l^2/I_j = 0).
-double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j, double lever_arm);
+inline double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j, double lever_arm);
+
+// Per-contact functions are defined here, inline: they run once or more per contact and step.
+inline double equivalentRadius(double radius1, double radius2) {
+  return 2.0 * radius1 * radius2 / (radius1 + radius2);
+}
+inline double wallEquivalentRadius(double radius) { return 2.0 * radius; }
+inline double neckRadius(const Coefficients &c, double equivalent_radius, double overlap) {
+  if (overlap <= 0.0)
+    return 0.0;
+  return std::min(std::sqrt(2.0 * equivalent_radius * overlap), c.maxNeckRatio * equivalent_radius);
+}
+inline double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius) {
+  return c.radiusDriving * equivalent_radius + c.neckDriving * neck_radius;
+}
+inline double normalDashpot(const Coefficients &c, double neck_radius) {
+  const double a2 = neck_radius * neck_radius;
+  return c.normalViscosity * a2 * a2;
+}
+inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius) {
+  return c.tangentialViscosity * neck_radius * neck_radius * equivalent_radius * equivalent_radius;
+}
+inline double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius) {
+  return std::fabs(overlap_rate) * dt / std::max(overlap, kOverlapFloor * equivalent_radius);
+}
+inline double stabilityNumber(double dashpot, double dt, double mass) { return dashpot * dt / mass; }
+inline double implicitFactor(double dashpot, double dt, double mass) {
+  return 1.0 / (1.0 + stabilityNumber(dashpot, dt, mass));
+}
+inline double contactMass(double effective_mass, int contacts_i, int contacts_j) {
+  return effective_mass / std::max({contacts_i, contacts_j, 1});
+}
+inline double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j,
+                          double lever_arm) {
+  const double l2 = lever_arm * lever_arm;
+  double inverse = 1.0 / mass_i + l2 / inertia_i;
+  if (mass_j > 0.0)
+    inverse += 1.0 / mass_j + l2 / inertia_j;
+  return 1.0 / inverse;
+}
 
 // Coefficients for every pair of types 1..n (row-major, index 0 unused), recomputed only when the
 // temperature changes.

@@ -164,10 +164,6 @@ void ContactCounts::count() {
   fix_->do_forward_comm();
 }
 
-int ContactCounts::at(int atom_index) const {
-  return fix_ ? static_cast<int>(fix_->vector_atom[atom_index]) : 0;
-}
-
 void ModelState::registerSettings(Settings &settings) {
   settings.registerOnOff("implicitDashpot", implicit, true);
   settings.registerOnOff("stabilityCheck", stability_check, true);
@@ -177,20 +173,6 @@ void ModelState::registerSettings(Settings &settings) {
 void ModelState::connect(const char *caller, bool tangential) {
   parameters.connect(caller, tangential);
   contacts.connect();
-}
-
-double ModelState::gain(double dashpot, double dt, double mass) const {
-  return implicit ? implicitFactor(dashpot, dt, mass) : 1.0;
-}
-
-bool ModelState::unstable(double dashpot, double dt, double mass) const {
-  return !implicit && stability_check && stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit;
-}
-
-ContactGeometry contactGeometry(const Coefficients &c, bool wall, double radius_i, double radius_j,
-                                double overlap) {
-  const double rstar = wall ? wallEquivalentRadius(radius_i) : equivalentRadius(radius_i, radius_j);
-  return {rstar, neckRadius(c, rstar, overlap)};
 }
 
 void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall, double dashpot,

@@ -8,13 +8,13 @@
 #include <cstdint>
 #include <string>
 
+#include "fix_property_atom.h"
 #include "pointers.h"
 #include "settings.h"
 #include "sintering_law.h"
 #include "sintering_parameters.h"
 
 namespace LAMMPS_NS {
-class FixPropertyAtom;
 class FixPropertyGlobal;
 } // namespace LAMMPS_NS
 
@@ -69,7 +69,7 @@ public:
   explicit ContactCounts(LAMMPS_NS::LAMMPS *lmp) : Pointers(lmp) {}
   void connect();
   void count(); // pair model only: loops over the pair's neighbour list, then communicates
-  int at(int atom) const;
+  int at(int atom) const { return fix_ ? static_cast<int>(fix_->vector_atom[atom]) : 0; }
 
 private:
   LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;
@@ -84,9 +84,15 @@ public:
   void registerSettings(Settings &settings);
   void connect(const char *caller, bool tangential);
   // Dashpot force gain: 1 for the explicit dashpot, implicitFactor() for the implicit one.
-  double gain(double dashpot, double dt, double mass) const;
+  double gain(double dashpot, double dt, double mass) const {
+    return implicit ? implicitFactor(dashpot, dt, mass) : 1.0;
+  }
   // True when the explicit dashpot is checked and beyond its stability limit.
-  bool unstable(double dashpot, double dt, double mass) const;
+  bool unstable(double dashpot, double dt, double mass) const {
+    return !implicit && stability_check && stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit;
+  }
+  // The contact counts enter only the mass shares of the implicit dashpot and of the stability check.
+  bool needsContactCounts() const { return implicit || stability_check; }
   // True when the overlap would change in one step by more than maxOverlapChange (overlapChangeRatio).
   bool jumps(double ratio) const { return max_overlap_change > 0.0 && ratio > max_overlap_change; }
 
@@ -102,8 +108,11 @@ struct ContactGeometry {
   double equivalent_radius;
   double neck_radius;
 };
-ContactGeometry contactGeometry(const Coefficients &c, bool wall, double radius_i, double radius_j,
-                                double overlap);
+inline ContactGeometry contactGeometry(const Coefficients &c, bool wall, double radius_i, double radius_j,
+                                       double overlap) {
+  const double rstar = wall ? wallEquivalentRadius(radius_i) : equivalentRadius(radius_i, radius_j);
+  return {rstar, neckRadius(c, rstar, overlap)};
+}
 
 // Stops the run when the explicit dashpot of a contact is beyond c dt / m = 2, with the values and
 // the smallest stable mass scaling and largest time step.
