@@ -2,9 +2,8 @@
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOLegacy IOXML)
 find_package(Qhull REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(CLI11 QUIET CONFIG)
-find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
-find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nanoflann REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
 # Fuzzing the dump reader (libFuzzer) needs clang, e.g.
@@ -25,14 +24,13 @@ add_library(sinter_post_core STATIC
   analysis.cpp dump_text.cpp dump_vtk.cpp format.cpp frame.cpp line_reader.cpp neighbours.cpp
   parse_number.cpp series.cpp volume.cpp vtk_output.cpp)
 target_include_directories(sinter_post_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(sinter_post_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_compile_options(sinter_post_core PRIVATE ${SINTER_WARNINGS})
-target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB Threads::Threads)
+target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB nanoflann::nanoflann
+                                               Threads::Threads)
 
 add_executable(sinter-post main.cpp)
-target_include_directories(sinter-post SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_compile_options(sinter-post PRIVATE ${SINTER_WARNINGS})
-target_link_libraries(sinter-post PRIVATE sinter_post_core)
+target_link_libraries(sinter-post PRIVATE sinter_post_core CLI11::CLI11)
 
 add_library(sinter_post_fuzz_entry OBJECT fuzz_reader.cpp)
 target_compile_options(sinter_post_fuzz_entry PRIVATE ${SINTER_WARNINGS})
