@@ -98,9 +98,9 @@ bool slipDecays(const std::string &path, const std::vector<Row> &rows, double u0
 
 int main(int argc, char **argv) {
   std::map<std::string, double> opt{
-      {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},      {"beta", 1.0}, {"dt", 1.0},
-      {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},  {"ut0", 0.0},
-      {"wall", 0.0},      {"ramp", 0.0},      {"neck-change", 0.0}};
+      {"radius1", 22e-6}, {"radius2", 22e-6}, {"temperature", 1323.15},      {"beta", 1.0},    {"dt", 1.0},
+      {"h0", 0.01},       {"density", 8960},  {"max-final-tolerance", 0.02}, {"eta", 0.0},     {"ut0", 0.0},
+      {"wall", 0.0},      {"ramp", 0.0},      {"neck-change", 0.0},          {"min-rows", 200}};
   std::string csv, slip;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = std::string(argv[k]).substr(2);
@@ -153,8 +153,8 @@ int main(int argc, char **argv) {
   const double inertial_delay = 2.0 * meff / normalDashpot(c, neckRadius(c, rstar, h0));
 
   const std::vector<Row> rows = readCsv(csv);
-  if (rows.size() < 200) {
-    std::cerr << csv << ": " << rows.size() << " rows, expected at least 200\n";
+  if (rows.size() < opt["min-rows"]) {
+    std::cerr << csv << ": " << rows.size() << " rows, expected at least " << opt["min-rows"] << "\n";
     return 1;
   }
   // A sliding pair is not the symmetric problem of the exact solution (the slide also moves the
@@ -170,7 +170,7 @@ int main(int argc, char **argv) {
                       })
                ? 0
                : 1;
-  double worst_ratio = 0.0, worst_error = 0.0, final_tolerance = 0.0;
+  double worst_ratio = 0.0, worst_error = 0.0, final_tolerance = 0.0, final_error = 0.0;
   int failures = 0;
   double reduced_time = 0.0, t_previous = 0.0;
   const double x0 = std::sqrt(2.0 * h0 / rstar);
@@ -196,11 +196,13 @@ int main(int argc, char **argv) {
     worst_ratio = std::max(worst_ratio, error / tolerance);
     worst_error = std::max(worst_error, error);
     final_tolerance = tolerance;
+    final_error = error;
   }
   std::cout << csv << ": " << rows.size() << " rows, R* = " << rstar
             << " m, tau = " << exact::timeUnit(rstar, delta_b, copper.surfaceEnergy)
             << " s, h_end/R* = " << rows.back().h / rstar << ", max relative error " << worst_error
-            << ", max error/tolerance " << worst_ratio << ", final tolerance " << final_tolerance << "\n";
+            << ", final relative error " << final_error << ", max error/tolerance " << worst_ratio
+            << ", final tolerance " << final_tolerance << "\n";
   if (final_tolerance > opt["max-final-tolerance"]) {
     std::cerr << "the final tolerance " << final_tolerance << " exceeds " << opt["max-final-tolerance"]
               << ": the run does not test the law; choose a longer tend, a smaller dt or beta\n";

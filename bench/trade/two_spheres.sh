@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Speed against accuracy on two equal 22 um copper spheres at 1050 C, from h0 = 0.01 R* to
+# t = 3e5 s (h = 0.22 R*), against the exact quasi-static solution (bench/README.md, "Speed versus accuracy").
+#   bash bench/trade/two_spheres.sh [OUT]          (OUT default results/trade)
+# Schemes: explicit over a beta grid from its stability limit up (dt = 1 s), the per-contact implicit
+# dashpot and fix sinter/implicit over a dt grid (beta = 1), fix sinter/implicit with fix sinter/adapt
+# over neck tolerances. Writes OUT/two_spheres.tsv, OUT/two_spheres.md and OUT/two_spheres.png.
+set -uo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+out=${1:-$root/results/trade}
+exe=${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}
+checker=${TWO_SPHERE_CHECK:-$root/build/bin/two_sphere_check}
+mkdir -p "$out/two_spheres"
+cd "$out/two_spheres" || exit 2
+common=(radius1 22e-6 radius2 22e-6 temperature 1323.15 h0 0.01)
+tend=3e5
+
+configs=()
+for beta in 1e17 2e17 5e17 1e18 1e19 1e20; do configs+=("explicit beta=$beta dt=1|integrator explicit beta $beta dt 1"); done
+for dt in 0.1 1 10 100 1000; do configs+=("implicit dt=$dt|integrator implicit beta 1 dt $dt"); done
+for dt in 0.1 1 10 100 1000; do configs+=("quasistatic dt=$dt|integrator quasistatic beta 1 dt $dt"); done
+for tol in 0.1 0.03 0.01 0.003 0.001; do
+  configs+=("quasistatic adaptive neckChange=$tol|integrator quasistatic beta 1 dt 0.1 timestepping adaptive neckChange $tol dtMin 1e-3 dtMax 1e5")
+done
+
+printf 'scheme\tstatus\tsteps\tforce_evaluations\twall_s\tmax_error\tfinal_error\n' >"$out/two_spheres.tsv"
+for config in "${configs[@]}"; do
+  label=${config%%|*}
+  read -ra settings <<<"${config#*|}"
+  vars=() checks=()
+  set -- "${common[@]}" "${settings[@]}"
+  while (($# >= 2)); do
+    vars+=(-var "$1" "$2")
+    case $1 in radius1 | radius2 | temperature | beta | dt | h0) checks+=("--$1" "$2") ;; neckChange) checks+=(--neck-change "$2") ;; esac
+    shift 2
+  done
+  name=$(tr ' =' '__' <<<"$label")
+  start=$(date +%s.%N)
+  stdbuf -oL "$exe" -in "$root/cases/two_spheres/in.two_spheres" -log "$name.log" -var cases "$root/cases" \
+    -var out "$name.csv" -var tend "$tend" "${vars[@]}" >"$name.screen" 2>&1
+  status=$?
+  wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.3f", e - s }')
+  if ((status != 0)); then
+    reason=$(grep -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+' "$name.screen" | head -1)
+    printf '%s\trefused: %s\t\t\t%s\t\t\n' "$label" "$reason" "$wall" >>"$out/two_spheres.tsv"
+    continue
+  fi
+  # Last thermo row: step time dt h vn cgIterations forceEvaluations.
+  read -r steps evaluations < <(awk '$1 ~ /^[0-9]+$/ && NF == 7 { s = $1; f = $7 } END { print s, f }' "$name.log")
+  verdict=$("$checker" --csv "$name.csv" "${checks[@]}" --max-final-tolerance 1e300 --min-rows 20 2>/dev/null | tail -1)
+  max_error=$(grep -Eo 'max relative error [0-9.e+-]+' <<<"$verdict" | awk '{ print $4 }')
+  final_error=$(grep -Eo 'final relative error [0-9.e+-]+' <<<"$verdict" | awk '{ print $4 }')
+  printf '%s\tok\t%s\t%s\t%s\t%s\t%s\n' "$label" "$steps" "$evaluations" "$wall" "$max_error" "$final_error" >>"$out/two_spheres.tsv"
+done
+
+{
+  echo "| scheme | status | steps | force evaluations | wall [s] | max error of h(t) | error of h(t_end) |"
+  echo "|---|---|---|---|---|---|---|"
+  tail -n +2 "$out/two_spheres.tsv" | awk -F'\t' '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }'
+} >"$out/two_spheres.md"
+
+# Error against cost, one series per scheme.
+for scheme in explicit implicit "quasistatic dt" "quasistatic adaptive"; do
+  awk -F'\t' -v s="$scheme" 'index($1, s) == 1 && $2 == "ok" && $6 > 0 { print $4, $6 }' "$out/two_spheres.tsv" \
+    >"series_$(tr ' ' '_' <<<"$scheme").dat"
+done
+gnuplot <<GNUPLOT
+set terminal pngcairo size 1000,650 enhanced
+set output "$out/two_spheres.png"
+set logscale xy
+set xlabel "force evaluations"
+set ylabel "max relative error of h(t)"
+set title "Two 22 {/Symbol m}m copper spheres, 1050 C, h_0 = 0.01 R* to t = 3e5 s: error against cost"
+set key top right inside box opaque
+set format x "10^{%T}"
+set format y "10^{%T}"
+set grid
+plot "series_explicit.dat" using 1:2 with linespoints title "explicit, beta grid, dt = 1 s", \
+     "series_implicit.dat" using 1:2 with linespoints title "implicit dashpot, dt grid, beta = 1", \
+     "series_quasistatic_dt.dat" using 1:2 with linespoints title "sinter/implicit, dt grid, beta = 1", \
+     "series_quasistatic_adaptive.dat" using 1:2 with linespoints title "sinter/implicit + sinter/adapt, tolerance grid"
+GNUPLOT
+cat "$out/two_spheres.md"
