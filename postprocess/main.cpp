@@ -105,7 +105,7 @@ public:
 
 private:
   bool enabled_;
-  Clock::time_point last_ = Clock::now();
+  Clock::time_point last_{}; // long ago: the first frame is shown at once
 };
 
 int run(int argc, char **argv) {

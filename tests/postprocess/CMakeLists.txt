@@ -73,3 +73,12 @@ cli_test(timing "${corpus}/simple.dump|--timing|--csv|${out}/t.csv"
          "-DSTDERR=timing: 2 frames, 3 particles.*first frame +later frames \\(mean\\)\n +read\\+parse +[0-9.]+ +[0-9.]+\n.*coordination.*analysis \\(sum of steps\\)")
 cli_test(vtk_series "${data}/liggghts_periodic.dump|--vtk|${out}/vtk|--dt|2e-6" -DFILE=${out}/vtk/sinter.pvd
          "-DFILE_REGEX=timestep=\"0\" part=\"0\" file=\"sinter_0.vtp\".*timestep=\"0\\.003[0-9]*\" part=\"0\" file=\"sinter_1500.vtp\"")
+
+# The progress line appears only on a terminal: `script` runs sinter-post on a pseudo-terminal.
+find_program(SCRIPT_COMMAND script)
+if(SCRIPT_COMMAND)
+  add_test(NAME postprocess.progress_on_terminal
+           COMMAND ${SCRIPT_COMMAND} -qec "$<TARGET_FILE:sinter-post> ${corpus}/simple.dump --csv /dev/null" /dev/null)
+  set_tests_properties(postprocess.progress_on_terminal PROPERTIES LABELS postprocess
+                       PASS_REGULAR_EXPRESSION "\rsinter-post: frame 1, step 0, [^\r]*simple.dump")
+endif()
