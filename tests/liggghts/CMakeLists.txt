@@ -121,3 +121,22 @@ lattice_test(plugin_implicit plugin)
 lattice_test(plugin_explicit plugin -var integrator explicit -var beta 1e18)
 lattice_test(restart_implicit restart)
 lattice_test(restart_explicit restart -var integrator explicit -var beta 1e18)
+
+# Bad arguments of the sintering fixes.
+foreach(pair "adapt_tolerance;fix bad all sinter/adapt neckChange 0 dtMin 1 dtMax 10;neckChange = 0 is outside the accepted range \\(0, 1\\)"
+        "adapt_bounds;fix bad all sinter/adapt neckChange 0.01 dtMin 10 dtMax 1;dtMin = 10 s exceeds dtMax = 1 s"
+        "adapt_missing;fix bad all sinter/adapt neckChange 0.01;needs neckChange, dtMin and dtMax"
+        "implicit_tolerance;fix bad all sinter/implicit tolerance 2;tolerance = 2 is outside the accepted range \\(0, 1\\)"
+        "implicit_preconditioner;fix bad all sinter/implicit preconditioner ilu;preconditioner = ilu is not one of mass, jacobi"
+        "implicit_group;group one id 1\nfix bad one sinter/implicit;must be applied to group all")
+  list(GET pair 0 name)
+  list(GET pair 1 line)
+  list(GET pair 2 pattern)
+  file(WRITE ${OVERRIDES}/fix_${name}.in "${line}\n")
+  refusal_test(fix_${name} "${pattern}" -var overrides ${OVERRIDES}/fix_${name}.in)
+endforeach()
+add_test(NAME refuse.fix_implicit_with_nve COMMAND ${EXPECT} ${WORK}/refuse_fix_implicit_with_nve
+         "replaces time integration. remove fix integrate \\(nve/sphere\\)" $<TARGET_FILE:liggghts-sinter> ${TWO_SPHERES}
+         -var overrides ${OVERRIDES}/fix_extra_implicit.in)
+file(WRITE ${OVERRIDES}/fix_extra_implicit.in "fix extra all sinter/implicit\n")
+set_tests_properties(refuse.fix_implicit_with_nve PROPERTIES LABELS liggghts)
