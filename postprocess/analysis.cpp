@@ -195,14 +195,28 @@ void Analysis::build_candidates(const Frame &frame, const Points &points, const 
                                 double contact_range) {
   ContactCandidates &c = candidates_;
   c.reach = contact_range + kSkin * mean_radius_;
-  c.pairs = search(frame, points, box, box != nullptr ? contact_range : c.reach, options_.threads);
+  const double radius = box != nullptr ? contact_range : c.reach;
+  const bool first_frame = gathered_.size() == reference_.size() && gx_ == reference_.x &&
+                           gy_ == reference_.y && gz_ == reference_.z;
+  if (first_frame && radius <= options_.cutoff_factor * mean_radius_) {
+    // The reference pairs (r < r_c, same positions, same order) hold every pair within a smaller radius.
+    c.pairs.clear();
+    for (const Pair &p : pairs_) {
+      double d[3];
+      separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);
+      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < radius * radius)
+        c.pairs.push_back(p);
+    }
+  } else {
+    c.pairs = search(frame, points, box, radius, options_.threads);
+    ++neighbour_searches_;
+  }
   c.members = gathered_;
   c.x.assign(points.x, points.x + points.n);
   c.y.assign(points.y, points.y + points.n);
   c.z.assign(points.z, points.z + points.n);
   c.gyration = gyration(points);
   c.built = true;
-  ++neighbour_searches_;
 }
 
 FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepTimes &times) {

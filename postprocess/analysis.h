@@ -62,7 +62,8 @@ public:
 
   double mean_radius() const { return mean_radius_; }
   const std::vector<Pair> &pairs() const { return pairs_; }
-  // kd-tree searches for contact candidates so far (the list is reused while provably complete).
+  // kd-tree searches for contact candidates so far (the list is reused while provably complete; the first
+  // frame takes it from the reference pairs).
   std::size_t neighbour_searches() const { return neighbour_searches_; }
 
 private:

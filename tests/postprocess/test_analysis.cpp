@@ -179,11 +179,14 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
   const Frame squeezed = shrunk(shaken, 0.7, c.data(), 99);
   EXPECT_EQ(analyse(a, squeezed).coordination_mean, brute_force_coordination(squeezed));
   EXPECT_EQ(a.neighbour_searches(), 3u);
-  // Periodic boxes search every frame.
+  // The first frame takes its candidates from the reference pairs; periodic boxes search every later frame.
   first.box->periodic = {true, true, true};
   Analysis p(first, options);
-  analyse(p, first);
-  analyse(p, first);
+  EXPECT_EQ(analyse(p, first).coordination_mean, brute_force_coordination(first));
+  EXPECT_EQ(p.neighbour_searches(), 0u);
+  const Frame moved = shrunk(first, 0.999, c.data(), 1);
+  EXPECT_EQ(analyse(p, moved).coordination_mean, brute_force_coordination(moved));
+  EXPECT_EQ(analyse(p, moved).coordination_mean, brute_force_coordination(moved));
   EXPECT_EQ(p.neighbour_searches(), 2u);
 }
 
