@@ -71,11 +71,9 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
     if (!index_of_id_.emplace(first.id[i], static_cast<std::uint32_t>(i)).second)
       throw InputError(where(first) + ": duplicate id " + std::to_string(first.id[i]));
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
-  centre_[0] = std::accumulate(first.x.begin(), first.x.end(), 0.0) / static_cast<double>(n);
-  centre_[1] = std::accumulate(first.y.begin(), first.y.end(), 0.0) / static_cast<double>(n);
-  centre_[2] = std::accumulate(first.z.begin(), first.z.end(), 0.0) / static_cast<double>(n);
-
   const Points points{first.x.data(), first.y.data(), first.z.data(), n};
+  const Gyration initial = gyration(points);
+  std::copy(initial.centre, initial.centre + 3, centre_);
   const Box *box = periodic_box(first);
   pairs_ = search(first, points, box, options.cutoff_factor * mean_radius_, options.threads);
   const double scale = options.raw_variance ? 1 : 1 / mean_radius_;
