@@ -105,8 +105,6 @@ void Parameters::connect(const char *caller, bool tangential) {
   update_step_ = -1;
 }
 
-std::int64_t Parameters::currentStep() const { return static_cast<std::int64_t>(update->ntimestep); }
-
 void Parameters::refresh() {
   update_step_ = currentStep();
   double temperature = constant_temperature_;

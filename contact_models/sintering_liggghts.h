@@ -13,6 +13,7 @@
 #include "settings.h"
 #include "sintering_law.h"
 #include "sintering_parameters.h"
+#include "update.h"
 
 namespace LAMMPS_NS {
 class FixPropertyGlobal;
@@ -50,7 +51,7 @@ public:
   double massScaling() const { return mass_scaling_; }
 
 private:
-  std::int64_t currentStep() const;
+  std::int64_t currentStep() const { return static_cast<std::int64_t>(update->ntimestep); }
   void refresh();
   double readPairValue(const ParameterSpec &spec, int itype, int jtype, const char *caller);
   LAMMPS_NS::FixPropertyGlobal *findScalar(const ParameterSpec &spec, const char *caller);

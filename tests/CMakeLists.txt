@@ -1,5 +1,12 @@
 # Test suites; each folder owns its ctest registrations.
-foreach(suite law liggghts postprocess cases)
+set(suites)
+if(SINTER_BUILD_CONTACT_MODELS)
+  list(APPEND suites law liggghts cases)
+endif()
+if(SINTER_BUILD_POSTPROCESS)
+  list(APPEND suites postprocess)
+endif()
+foreach(suite ${suites})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
