@@ -22,15 +22,17 @@ done
 
 if ((${#missing[@]} == 0)); then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "setup: installing ${missing[*]}"
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup: must run as root to install packages (apt-get)" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  # --no-install-recommends: the recommended python3-vtk9 conflicts with paraview.
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-if [[ $(id -u) -ne 0 ]]; then
-  echo "setup: must run as root to install packages (apt-get)" >&2
-  exit 1
-fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -q
-# --no-install-recommends: the recommended python3-vtk9 conflicts with paraview.
-apt-get install -y -q --no-install-recommends "${missing[@]}"
+# pvbatch's Python modules (python3-paraview conflicts with libvtk9-dev's python3-vtk9): unpacked privately.
+"$(dirname "$0")/install-paraview.sh"
