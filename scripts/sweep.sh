@@ -21,6 +21,8 @@
 #     --jobs N           LIGGGHTS processes side by side (default: number of cores)
 #     --results DIR      default results/ in the repository (gitignored)
 #     --dry-run          list the runs, run nothing
+#   The sweep runs a private copy of build/bin/liggghts-sinter (DIR/bin, provenance in DIR/bin/provenance.txt),
+#   refreshed when the build changed; runs already done are not redone.
 #   Every run is skipped when its summary exists (delete the run directory to redo it); failed runs are
 #   marked FAILED (with the error) and retried only with --retry-failed.
 #
@@ -116,8 +118,13 @@ done
 ((${#figures[@]})) || { echo "sweep.sh: name a figure (fig3 ... fig13) or all; see --help" >&2; exit 2; }
 [[ -x $liggghts ]] || { echo "sweep.sh: $liggghts not built (cmake --build build)" >&2; exit 1; }
 [[ -n $quick ]] && results=$results/quick
-mkdir -p "$results"
-export SWEEP_RESULTS=$results LIGGGHTS_SINTER=$liggghts
+mkdir -p "$results/bin"
+# a private copy of the executable, so that a rebuild during the sweep neither breaks nor mixes its runs
+if ! cmp -s "$liggghts" "$results/bin/liggghts-sinter"; then
+  cp "$liggghts" "$results/bin/liggghts-sinter.new" && mv "$results/bin/liggghts-sinter.new" "$results/bin/liggghts-sinter"
+  echo "$(date -u +%FT%TZ) copied $liggghts ($(sha256sum < "$liggghts" | cut -c1-16), repository at $(git -C "$root" rev-parse --short HEAD 2> /dev/null))" >> "$results/bin/provenance.txt"
+fi
+export SWEEP_RESULTS=$results LIGGGHTS_SINTER=$results/bin/liggghts-sinter
 
 # sizes of the systems and the end of the runs
 if [[ -n $quick ]]; then n1=150 n2=150 n3=150 endDens=0.10 every=100
