@@ -100,9 +100,12 @@ double FixSinterAdapt::largestNeckRate() {
       double vn = 0.0;
       for (int k = 0; k < 3; ++k)
         vn += (v[i][k] - v[j][k]) * delta[k] / r;
-      const double neck = std::max(g.neck_radius, neck_floor_ * g.equivalent_radius);
-      // da/dt = R* (dh/dt) / a with dh/dt = -vn; relative to the (floored) neck.
-      largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / (neck * neck));
+      // Necks below the floor are left to the integrator (fix sinter/implicit steps over their formation
+      // with the exact pair solution; the models' maxOverlapChange guards the others).
+      if (g.neck_radius < neck_floor_ * g.equivalent_radius)
+        continue;
+      // da/dt = R* (dh/dt) / a with dh/dt = -vn, relative to the neck.
+      largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / (g.neck_radius * g.neck_radius));
     }
   }
   double global = 0.0;

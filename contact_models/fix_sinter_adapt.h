@@ -1,12 +1,12 @@
 // fix ID all sinter/adapt neckChange TOL dtMin DTMIN dtMax DTMAX [neckFloor F] [until T]
 //
 // Adaptive time step that follows the sintering kinetics: after every step the next dt is chosen so
-// that the largest relative change of any neck in one step, |da/dt| dt / max(a, F R*) with
-// da/dt = R* (dh/dt) / a (Coble, a^2 = 2 R* h), stays at TOL; dt grows by at most a factor 2 per step
-// and stays in [DTMIN, DTMAX]. F (default 0.05) keeps necks that just formed, whose relative growth
-// rate diverges, from forcing dt to DTMIN. For the implicit integrators (implicitDashpot on,
-// fix sinter/implicit); the explicit dashpot's stability check still applies. With `until T` the
-// steps also end exactly at the simulated time T (s), and take dtMin after it.
+// that the largest relative change of any neck in one step, |da/dt| dt / a with da/dt = R* (dh/dt) / a
+// (Coble, a^2 = 2 R* h), stays at TOL; dt grows by at most a factor 2 per step and stays in
+// [DTMIN, DTMAX]. Necks smaller than F R* (default F = 0.05) do not limit dt: their relative growth
+// diverges as they form, fix sinter/implicit steps over their formation with the exact pair solution,
+// and the models' maxOverlapChange check guards the other integrators. With `until T` the steps also
+// end exactly at the simulated time T (s), and take DTMIN after it.
 // Global vector for thermo output: [1] dt, [2] largest relative neck change of the last step,
 // [3] simulated time.
 #ifndef FIX_SINTER_ADAPT_H

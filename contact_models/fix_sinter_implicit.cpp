@@ -50,6 +50,10 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
         settings_.preconditioner = Preconditioner::Jacobi;
       else
         error->fix_error(FLERR, this, ("preconditioner = " + value + " is not one of mass, jacobi").c_str());
+    } else if (key == "neckAveraging") {
+      if (value != "yes" && value != "no")
+        error->fix_error(FLERR, this, ("neckAveraging = " + value + " is not one of yes, no").c_str());
+      neck_averaging_ = value == "yes";
     } else if (key == "maxOverlapChange") {
       max_overlap_change_ = force->numeric(FLERR, arg[k + 1]);
       if (!(max_overlap_change_ >= 0.0) || !std::isfinite(max_overlap_change_))
@@ -59,6 +63,8 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
       error->fix_error(FLERR, this, ("unknown keyword '" + key + "'").c_str());
     }
   }
+  if (max_overlap_change_ < 0.0)
+    max_overlap_change_ = neck_averaging_ ? 0.0 : 1.0;
   time_integrate = 1;
   vector_flag = 1;
   size_vector = 5;
@@ -113,7 +119,9 @@ void FixSinterImplicit::gatherContacts() {
       for (int k = 0; k < 3; ++k)
         contact.normal[k] = delta[k] / r;
       contact.lever = 0.5 * r;
-      contact.normalDashpot = normalDashpot(c, g.neck_radius);
+      contact.normalDashpot = neck_averaging_
+                                  ? stepAveragedNormalDashpot(c, g.equivalent_radius, radsum - r, update->dt)
+                                  : normalDashpot(c, g.neck_radius);
       contact.tangentialDashpot =
           tangential_ ? tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
       contact.attraction = sinteringForce(c, g.equivalent_radius, g.neck_radius);

@@ -1,12 +1,16 @@
 // fix ID all sinter/implicit [tolerance T] [maxIterations N] [preconditioner mass|jacobi]
-//                            [maxOverlapChange X]
+//                            [neckAveraging yes|no] [maxOverlapChange X]
 //
 // Fully implicit, quasi-static integration of a sintering packing, replacing fix nve/sphere:
 // every step solves (M/dt + C) v_new = M v/dt + F_s(x) for all velocities and angular velocities
 // (quasi_static_solver.h) over the contacts of pair_style gran model sintering, then moves the
 // particles by dt v_new. With real masses (massScaling 1) it is the massless limit of Eqs. (2a)-(2b).
-// A step that would change an overlap by more than X (default 1) times max(h, 0.01 R*) stops the run
-// (sintering_liggghts.h reportOverlapJump); X = 0 switches the check off.
+// neckAveraging yes (default): each contact's normal dashpot is the step average that gives an isolated
+// pair the exact quasi-static approach over the step (sintering_law.h stepAveragedNormalDashpot), so
+// that contacts forming during the run (h -> 0, c_n -> 0) are stepped over correctly; no: c_n(a) of the
+// start of the step, the plain backward-Euler velocities. A step that would change an overlap by more
+// than X times max(h, 0.01 R*) stops the run (sintering_liggghts.h reportOverlapJump); X defaults to 1
+// without neck averaging and to 0 (no check) with it.
 // Global vector for thermo output: [1] CG iterations of the last step, [2] force evaluations so far
 // (products with C, plus the pair style's own evaluation each step), [3] last relative residual,
 // [4] simulated time since the fix was defined, [5] time step.
@@ -45,7 +49,8 @@ private:
   std::vector<DashpotContact> contacts_;
   std::vector<ContactGeometry> geometry_; // R* and neck of each contact, and below its overlap
   std::vector<double> overlap_;
-  double max_overlap_change_ = 1.0;
+  double max_overlap_change_ = -1.0; // negative: the default of the neck-averaging choice
+  bool neck_averaging_ = true;
   std::vector<double> velocity_;
   std::vector<double> mass_over_dt_;
   double *comm_vector_ = nullptr;

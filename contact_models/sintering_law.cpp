@@ -22,7 +22,20 @@ Coefficients makeCoefficients(const Material &material, double temperature) {
   c.normalViscosity = kPi / (8.0 * delta_b);
   c.tangentialViscosity = material.tangentialViscosity * kPi / (8.0 * delta_b);
   c.maxNeckRatio = std::sin(half_angle);
+  c.dihedralAngle = material.dihedralAngle;
+  c.inverseTimeUnit = 8.0 * delta_b * material.surfaceEnergy;
   return c;
+}
+
+double stepAveragedNormalDashpot(const Coefficients &c, double equivalent_radius, double overlap, double dt) {
+  const double a = neckRadius(c, equivalent_radius, overlap);
+  const double r2 = equivalent_radius * equivalent_radius;
+  const double reduced_step = dt * c.inverseTimeUnit / (r2 * r2);
+  const double x = exact::neckRatio(a / equivalent_radius, reduced_step, c.dihedralAngle);
+  const double growth = 0.5 * x * x * equivalent_radius - std::max(overlap, 0.0);
+  if (!(growth > 0.0))
+    return normalDashpot(c, a);
+  return sinteringForce(c, equivalent_radius, a) * dt / growth;
 }
 
 void CoefficientTable::setMaterials(int ntypes, std::vector<Material> materials) {

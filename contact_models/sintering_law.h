@@ -40,6 +40,8 @@ struct Coefficients {
   double normalViscosity;     // pi / (8 Delta_b)               c_n = normalViscosity a^4 (Eq. 2a)
   double tangentialViscosity; // eta pi / (8 Delta_b)           c_t = tangentialViscosity a^2 R*^2 (Eq. 2b)
   double maxNeckRatio;        // sin(psi/2): the neck stops growing at a = R* sin(psi/2)
+  double dihedralAngle;       // psi [rad]
+  double inverseTimeUnit;     // 8 Delta_b gamma_s: the two-sphere time unit is tau = R*^4 / inverseTimeUnit
 };
 
 // Eq. (2c): Delta_b = Omega delta_b D_0b exp(-Q_b / (R T)) / (k T)  [m^5 / (N s)].
@@ -122,6 +124,13 @@ inline double slidingMass(double mass_i, double mass_j, double inertia_i, double
     inverse += 1.0 / mass_j + l2 / inertia_j;
   return 1.0 / inverse;
 }
+
+// The normal dashpot that, with the sintering force of the start of a step, gives an isolated pair the
+// mean approach velocity of the exact quasi-static solution over the whole step:
+//   c_eff = F_s(h) dt / (h_exact(h, dt) - h).
+// Equal to c_n(a) for small steps; finite for a contact that just formed (h -> 0), whose exact overlap
+// grows like (t)^(1/3) while c_n(a) -> 0. Used by fix sinter/implicit to step over neck formation.
+double stepAveragedNormalDashpot(const Coefficients &c, double equivalent_radius, double overlap, double dt);
 
 // Coefficients for every pair of types 1..n (row-major, index 0 unused), recomputed only when the
 // temperature changes.

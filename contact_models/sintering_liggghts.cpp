@@ -171,6 +171,7 @@ void ModelState::registerSettings(Settings &settings) {
 void ModelState::connect(const char *caller, bool tangential) {
   parameters.connect(caller, tangential);
   contacts.connect();
+  drives_motion = lmp_->modify->find_fix_style("sinter/implicit", 0) == nullptr;
 }
 
 void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall, double dashpot,

@@ -81,7 +81,7 @@ private:
 //   maxOverlapChange X (default 1; 0 switches the check off).
 class ModelState {
 public:
-  explicit ModelState(LAMMPS_NS::LAMMPS *lmp) : parameters(lmp), contacts(lmp) {}
+  explicit ModelState(LAMMPS_NS::LAMMPS *lmp) : parameters(lmp), contacts(lmp), lmp_(lmp) {}
   void registerSettings(Settings &settings);
   void connect(const char *caller, bool tangential);
   // Dashpot force gain: 1 for the explicit dashpot, implicitFactor() for the implicit one.
@@ -90,18 +90,27 @@ public:
   }
   // True when the explicit dashpot is checked and beyond its stability limit.
   bool unstable(double dashpot, double dt, double mass) const {
-    return !implicit && stability_check && stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit;
+    return drives_motion && !implicit && stability_check &&
+           stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit;
   }
   // The contact counts enter only the mass shares of the implicit dashpot and of the stability check.
-  bool needsContactCounts() const { return implicit || stability_check; }
+  bool needsContactCounts() const { return drives_motion && (implicit || stability_check); }
   // True when the overlap would change in one step by more than maxOverlapChange (overlapChangeRatio).
-  bool jumps(double ratio) const { return max_overlap_change > 0.0 && ratio > max_overlap_change; }
+  bool jumps(double ratio) const {
+    return drives_motion && max_overlap_change > 0.0 && ratio > max_overlap_change;
+  }
 
   Parameters parameters;
   ContactCounts contacts;
   bool implicit = true;
   bool stability_check = true;
   double max_overlap_change = 1.0;
+  // False under fix sinter/implicit, which moves the particles itself (and checks its own steps):
+  // the forces of the model then do not drive the motion and are not checked.
+  bool drives_motion = true;
+
+private:
+  LAMMPS_NS::LAMMPS *lmp_;
 };
 
 // R* and the Coble neck of a contact (sintering_law.h); a wall is the limit R2 -> infinity.

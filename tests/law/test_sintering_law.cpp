@@ -183,3 +183,28 @@ TEST(Parameters, MessagesNameValueAndRange) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(StepAveragedDashpot, GivesTheExactPairApproachOverAnyStep) {
+  using namespace sintering;
+  const Coefficients c = makeCoefficients(copper(), 1323.15);
+  const double rstar = 22e-6, delta_b = diffusionParameter(copper(), 1323.15);
+  for (double h0 : {0.0, 1e-6 * rstar, 0.01 * rstar, 0.1 * rstar}) {
+    for (double dt : {1e-3, 1.0, 1e3, 1e5}) {
+      const double dashpot = stepAveragedNormalDashpot(c, rstar, h0, dt);
+      ASSERT_TRUE(std::isfinite(dashpot) && dashpot > 0.0) << h0 << " " << dt;
+      const double a = neckRadius(c, rstar, h0);
+      const double h1 = h0 + dt * sinteringForce(c, rstar, a) / dashpot;
+      const double expected = exact::overlap(std::max(h0, 0.0), dt, rstar, delta_b, 1.72, c.dihedralAngle);
+      EXPECT_NEAR(h1, expected, 1e-9 * expected) << "h0 " << h0 << " dt " << dt;
+    }
+  }
+  // Small steps: the dashpot of the start of the step, to first order in the relative neck change.
+  const double h = 0.05 * rstar, a = neckRadius(c, rstar, h);
+  const double small = stepAveragedNormalDashpot(c, rstar, h, 1e-3);
+  EXPECT_NEAR(small / normalDashpot(c, a), 1.0, 1e-6);
+  EXPECT_GT(small, normalDashpot(c, a)); // the rate falls as the neck grows
+}
+
+} // namespace
