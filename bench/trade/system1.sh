@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# Speed against accuracy on System 1 of the paper (1185 equal 22 um copper spheres, 62 %, 1050 C,
+# eta = 0.001), from one packing to densification 0.05, against a converged massless reference
+# (fix sinter/implicit, beta = 1, dt = 0.25 s).
+#   bash bench/trade/system1.sh [OUT] [--quick]       (OUT default results/trade)
+# Errors: of the densification curve D(t) (max |D - D_ref| over the run, relative to the final D_ref) and of
+# the variance-versus-densification curve (sinter-post; max difference relative to the variance range of
+# the reference). Cost: steps, force evaluations (pair passes, or CG products), wall time.
+# Writes OUT/system1.tsv, OUT/system1.md and OUT/system1.png.
+set -uo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+out=$root/results/trade
+quick=0
+for arg in "$@"; do
+  case $arg in --quick) quick=1 ;; *) out=$arg ;; esac
+done
+exe=${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}
+post=${SINTER_POST:-$root/build/bin/sinter-post}
+work=$out/system1
+mkdir -p "$work"
+# A private copy: the shared build directory may be rebuilt during a long run.
+cp "$exe" "$work/liggghts-sinter"
+exe=$work/liggghts-sinter
+end=0.05
+((quick)) && end=0.01
+
+run() { # name, then -var pairs
+  local name=$1
+  shift
+  if [[ -f $work/$name/summary.txt ]]; then return 0; fi
+  local start status
+  start=$(date +%s.%N)
+  (cd "$root" && stdbuf -oL "$exe" -in cases/system1/in.system1 -var stage sinter -var packfile "$work/pack.restart" \
+    -var out "$work/$name" -var endDensification "$end" -var checkEvery 20 -var vtkEvery 100000000 \
+    -log "$work/$name.log" "$@" >"$work/$name.screen" 2>&1)
+  status=$?
+  awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.2f\n", e - s }' >"$work/$name.wall"
+  return $status
+}
+
+if [[ ! -f $work/pack.restart ]]; then
+  (cd "$root" && "$exe" -in cases/system1/in.system1 -var stage pack -var packfile "$work/pack.restart" \
+    -var out "$work/pack" -log "$work/pack.log" >"$work/pack.screen" 2>&1) || { echo "packing failed"; exit 1; }
+fi
+
+qs=(-var integrator quasistatic -var beta 1 -var cgTolerance 1e-6 -var cgMaxIterations 20000)
+run reference "${qs[@]}" -var dt 0.25 || { echo "reference failed: $(grep -a ERROR "$work/reference.screen" | head -1)"; exit 1; }
+
+configs=(
+  "sinter/implicit dt=1|${qs[*]} -var dt 1"
+  "sinter/implicit dt=4|${qs[*]} -var dt 4"
+  "sinter/implicit dt=16|${qs[*]} -var dt 16"
+  "sinter/implicit adaptive neckChange=0.03|${qs[*]} -var dt 0.01 -var timestepping adaptive -var neckChange 0.03 -var neckFloor 0.05 -var dtMin 1e-4 -var dtMax 1000"
+  "sinter/implicit adaptive neckChange=0.1|${qs[*]} -var dt 0.01 -var timestepping adaptive -var neckChange 0.1 -var neckFloor 0.05 -var dtMin 1e-4 -var dtMax 1000"
+  "implicit beta=6.25e14 dt=5|-var integrator implicit -var beta 6.25e14 -var dt 5"
+  "implicit beta=6.25e14 dt=1|-var integrator implicit -var beta 6.25e14 -var dt 1"
+  "explicit beta=1e18 dt=1|-var integrator explicit -var beta 1e18 -var dt 1"
+  "explicit beta=3e18 dt=1|-var integrator explicit -var beta 3e18 -var dt 1"
+  "explicit beta=1e19 dt=1|-var integrator explicit -var beta 1e19 -var dt 1"
+)
+((quick)) && configs=("${configs[0]}" "${configs[5]}" "${configs[7]}")
+
+# Reference curves: D(t), and variance against densification from sinter-post.
+"$post" --csv "$work/reference.post.csv" "$work/reference/sinter.dump" >/dev/null 2>&1
+
+printf 'scheme\tstatus\tsteps\tforce_evaluations\twall_s\tdensification_error\tvariance_error\n' >"$work/../system1.tsv"
+for config in "${configs[@]}"; do
+  label=${config%%|*}
+  read -ra settings <<<"${config#*|}"
+  name=$(tr ' =/' '___' <<<"$label")
+  if ! run "$name" "${settings[@]}"; then
+    reason=$(grep -aEo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+|conjugate gradients stopped|Lost atoms' "$work/$name.screen" | head -1)
+    printf '%s\trefused: %s\t\t\t%s\t\t\n' "$label" "$reason" "$(cat "$work/$name.wall")" >>"$work/../system1.tsv"
+    continue
+  fi
+  steps=$(grep -o 'steps=[0-9]*' "$work/$name/summary.txt" | cut -d= -f2)
+  evaluations=$(grep -o 'forceEvaluations=[0-9.e+]*' "$work/$name/summary.txt" | cut -d= -f2)
+  # D(t): linear interpolation of the reference at each time of the run.
+  d_error=$(awk -F, 'BEGIN { n = 0; k = 0 } NR == FNR { if (FNR > 1) { rt[n] = $2; rd[n] = $3; n++ } next }
+    FNR > 1 { t = $2; d = $3; while (k < n - 2 && rt[k + 1] < t) k++
+      if (t > rt[n - 1]) next
+      w = (t - rt[k]) / (rt[k + 1] - rt[k]); ref = rd[k] + w * (rd[k + 1] - rd[k])
+      e = d - ref; if (e < 0) e = -e; if (e > worst) worst = e }
+    END { printf "%.4g", worst / rd[n - 1] }' "$work/reference/densification.csv" "$work/$name/densification.csv")
+  "$post" --csv "$work/$name.post.csv" "$work/$name/sinter.dump" >/dev/null 2>&1
+  # variance(densification): interpolation of the reference at each densification of the run.
+  v_error=$(awk -F, 'BEGIN { n = 0 } NR == FNR { if (FNR > 1) { rd[n] = $4; rv[n] = $5; if (n == 0 || $5 > vmax) vmax = $5; if (n == 0 || $5 < vmin) vmin = $5; n++ } next }
+    FNR > 1 { d = $4; v = $5; if (d < rd[0] || d > rd[n - 1]) next
+      k = 0; while (k < n - 2 && rd[k + 1] < d) k++
+      w = (rd[k + 1] > rd[k]) ? (d - rd[k]) / (rd[k + 1] - rd[k]) : 0; ref = rv[k] + w * (rv[k + 1] - rv[k])
+      e = v - ref; if (e < 0) e = -e; if (e > worst) worst = e }
+    END { range = vmax - vmin; if (range <= 0) range = 1; printf "%.4g", worst / range }' "$work/reference.post.csv" "$work/$name.post.csv")
+  printf '%s\tok\t%s\t%s\t%s\t%s\t%s\n' "$label" "$steps" "$evaluations" "$(cat "$work/$name.wall")" "$d_error" "$v_error" >>"$work/../system1.tsv"
+done
+
+reference_steps=$(grep -o 'steps=[0-9]*' "$work/reference/summary.txt" | cut -d= -f2)
+reference_evaluations=$(grep -o 'forceEvaluations=[0-9.e+]*' "$work/reference/summary.txt" | cut -d= -f2)
+{
+  echo "Reference: fix sinter/implicit, beta = 1, dt = 0.25 s: $reference_steps steps, $reference_evaluations force evaluations, $(cat "$work/reference.wall") s."
+  echo
+  echo "| scheme | status | steps | force evaluations | wall [s] | error of D(t) | error of variance(D) |"
+  echo "|---|---|---|---|---|---|---|"
+  tail -n +2 "$work/../system1.tsv" | awk -F'\t' '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }'
+} >"$work/../system1.md"
+
+for scheme in explicit "implicit beta" "sinter/implicit dt" "sinter/implicit adaptive"; do
+  awk -F'\t' -v s="$scheme" 'index($1, s) == 1 && $2 == "ok" && $6 > 0 { print $4, $6 }' "$work/../system1.tsv" \
+    >"$work/series_$(tr ' /' '__' <<<"$scheme").dat"
+done
+gnuplot <<GNUPLOT
+set terminal pngcairo size 1000,650 enhanced
+set output "$work/../system1.png"
+set logscale xy
+set format x "10^{%T}"
+set format y "10^{%T}"
+set xlabel "force evaluations"
+set ylabel "max error of D(t) / D_{end}"
+set title "System 1 (1185 spheres, 22 {/Symbol m}m, 1050 C, {/Symbol h} = 0.001) to (D-D_0)/D_0 = $end: error against cost"
+set key top right inside box opaque
+set grid
+plot "$work/series_explicit.dat" using 1:2 with linespoints title "explicit, beta grid, dt = 1 s", \
+     "$work/series_implicit_beta.dat" using 1:2 with linespoints title "implicit dashpot", \
+     "$work/series_sinter_implicit_dt.dat" using 1:2 with linespoints title "sinter/implicit, dt grid, beta = 1", \
+     "$work/series_sinter_implicit_adaptive.dat" using 1:2 with linespoints title "sinter/implicit + sinter/adapt"
+GNUPLOT
+cat "$work/../system1.md"
