@@ -50,6 +50,11 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
         settings_.preconditioner = Preconditioner::Jacobi;
       else
         error->fix_error(FLERR, this, ("preconditioner = " + value + " is not one of mass, jacobi").c_str());
+    } else if (key == "maxDisplacement") {
+      max_displacement_ = force->numeric(FLERR, arg[k + 1]);
+      if (!(max_displacement_ >= 0.0) || !std::isfinite(max_displacement_))
+        error->fix_error(FLERR, this,
+                         ("maxDisplacement = " + value + " is outside the accepted range [0, inf)").c_str());
     } else if (key == "neckAveraging") {
       if (value != "yes" && value != "no")
         error->fix_error(FLERR, this, ("neckAveraging = " + value + " is not one of yes, no").c_str());
@@ -190,6 +195,7 @@ void FixSinterImplicit::initial_integrate(int) {
 
   solver_comm.updateGhosts(velocity_.data());
   checkOverlapChanges(dt);
+  checkDisplacements(dt);
 
   for (int i = 0; i < nlocal; ++i)
     for (int k = 0; k < 3; ++k) {
@@ -214,6 +220,32 @@ void FixSinterImplicit::checkOverlapChanges(double dt) {
       reportOverlapJump(lmp, "fix sinter/implicit", atom->tag[c.i], atom->tag[c.j], false, ratio,
                         max_overlap_change_, overlap_[k], geometry_[k].equivalent_radius, dt);
   }
+}
+
+void FixSinterImplicit::checkDisplacements(double dt) {
+  if (max_displacement_ <= 0.0)
+    return;
+  int worst = -1;
+  double largest = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double *v = &velocity_[kDofsPerParticle * i];
+    const double step = dt * std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / atom->radius[i];
+    if (step > largest) {
+      largest = step;
+      worst = i;
+    }
+  }
+  if (largest <= max_displacement_)
+    return;
+  std::ostringstream out;
+  out << "fix sinter/implicit: atom " << atom->tag[worst] << " would move by " << largest
+      << " radii in one step (dt = " << dt << " s), more than maxDisplacement = " << max_displacement_
+      << ": the contacts hardly resist this motion (a nearly free mechanism, e.g. no-slip constraints that "
+         "are "
+         "almost degenerate with eta > 0 in a loose packing), so its massless velocity is bounded only by "
+         "the "
+         "mass. Choose a smaller timestep, a larger massScaling (densities scaled accordingly), or eta = 0";
+  error->one(FLERR, out.str().c_str());
 }
 
 double FixSinterImplicit::compute_vector(int index) {

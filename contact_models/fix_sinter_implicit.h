@@ -1,5 +1,5 @@
 // fix ID all sinter/implicit [tolerance T] [maxIterations N] [preconditioner mass|jacobi]
-//                            [neckAveraging yes|no] [maxOverlapChange X]
+//                            [neckAveraging yes|no] [maxOverlapChange X] [maxDisplacement D]
 //
 // Fully implicit, quasi-static integration of a sintering packing, replacing fix nve/sphere:
 // every step solves (M/dt + C) v_new = M v/dt + F_s(x) for all velocities and angular velocities
@@ -10,7 +10,9 @@
 // that contacts forming during the run (h -> 0, c_n -> 0) are stepped over correctly; no: c_n(a) of the
 // start of the step, the plain backward-Euler velocities. A step that would change an overlap by more
 // than X times max(h, 0.01 R*) stops the run (sintering_liggghts.h reportOverlapJump); X defaults to 1
-// without neck averaging and to 0 (no check) with it.
+// without neck averaging and to 0 (no check) with it. A step that would move a particle by more than
+// D R (default 0.05) stops the run too: near-degenerate no-slip constraints (eta > 0 in loose
+// packings) give massless velocities like 1/sigma of the constraints, bounded only by the mass term.
 // Global vector for thermo output: [1] CG iterations of the last step, [2] force evaluations so far
 // (products with C, plus the pair style's own evaluation each step), [3] last relative residual,
 // [4] simulated time since the fix was defined, [5] time step.
@@ -42,6 +44,7 @@ private:
   void gatherContacts();
   void foldGhosts(double *vector);
   void checkOverlapChanges(double dt);
+  void checkDisplacements(double dt);
 
   Parameters parameters_;
   SolverSettings settings_;
@@ -51,6 +54,7 @@ private:
   std::vector<double> overlap_;
   double max_overlap_change_ = -1.0; // negative: the default of the neck-averaging choice
   bool neck_averaging_ = true;
+  double max_displacement_ = 0.05;
   std::vector<double> velocity_;
   std::vector<double> mass_over_dt_;
   double *comm_vector_ = nullptr;
