@@ -79,35 +79,23 @@ void FixSinterAdapt::init() {
 }
 
 double FixSinterAdapt::largestNeckRate() {
-  const NeighList *list = force->pair->list;
-  double **x = atom->x, **v = atom->v;
+  double **v = atom->v;
   const double *radius = atom->radius;
   const int *type = atom->type;
   double largest = 0.0;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int *neighbours = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = neighbours[jj] & NEIGHMASK;
-      const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum)
-        continue;
-      const double r = std::sqrt(rsq);
-      const ContactGeometry g =
-          contactGeometry(parameters_.at(type[i], type[j]), false, radius[i], radius[j], radsum - r);
-      double vn = 0.0;
-      for (int k = 0; k < 3; ++k)
-        vn += (v[i][k] - v[j][k]) * delta[k] / r;
-      // Necks below the floor are left to the integrator (fix sinter/implicit steps over their formation
-      // with the exact pair solution; the models' maxOverlapChange guards the others).
-      if (g.neck_radius < neck_floor_ * g.equivalent_radius)
-        continue;
-      // da/dt = R* (dh/dt) / a with dh/dt = -vn, relative to the neck.
-      largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / (g.neck_radius * g.neck_radius));
-    }
-  }
+  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double r, double radsum) {
+    const ContactGeometry g =
+        contactGeometry(parameters_.at(type[i], type[j]), false, radius[i], radius[j], radsum - r);
+    // Necks below the floor are left to the integrator (fix sinter/implicit steps over their formation
+    // with the exact pair solution; the models' maxOverlapChange guards the others).
+    if (g.neck_radius < neck_floor_ * g.equivalent_radius)
+      return;
+    double vn = 0.0;
+    for (int k = 0; k < 3; ++k)
+      vn += (v[i][k] - v[j][k]) * delta[k] / r;
+    // da/dt = R* (dh/dt) / a with dh/dt = -vn, relative to the neck.
+    largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / (g.neck_radius * g.neck_radius));
+  });
   double global = 0.0;
   MPI_Allreduce(&largest, &global, 1, MPI_DOUBLE, MPI_MAX, world);
   return global;

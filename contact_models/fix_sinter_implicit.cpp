@@ -101,40 +101,26 @@ void FixSinterImplicit::gatherContacts() {
   contacts_.clear();
   geometry_.clear();
   overlap_.clear();
-  const NeighList *list = force->pair->list;
-  double **x = atom->x;
   const double *radius = atom->radius;
   const int *type = atom->type;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int *neighbours = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = neighbours[jj] & NEIGHMASK;
-      const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum)
-        continue;
-      const double r = std::sqrt(rsq);
-      const Coefficients &c = parameters_.at(type[i], type[j]);
-      const ContactGeometry g = contactGeometry(c, false, radius[i], radius[j], radsum - r);
-      DashpotContact contact{};
-      contact.i = i;
-      contact.j = j;
-      for (int k = 0; k < 3; ++k)
-        contact.normal[k] = delta[k] / r;
-      contact.lever = 0.5 * r;
-      contact.normalDashpot = neck_averaging_
-                                  ? stepAveragedNormalDashpot(c, g.equivalent_radius, radsum - r, update->dt)
-                                  : normalDashpot(c, g.neck_radius);
-      contact.tangentialDashpot =
-          tangential_ ? tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
-      contact.attraction = sinteringForce(c, g.equivalent_radius, g.neck_radius);
-      contacts_.push_back(contact);
-      geometry_.push_back(g);
-      overlap_.push_back(radsum - r);
-    }
-  }
+  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double r, double radsum) {
+    const Coefficients &c = parameters_.at(type[i], type[j]);
+    const ContactGeometry g = contactGeometry(c, false, radius[i], radius[j], radsum - r);
+    DashpotContact contact{};
+    contact.i = i;
+    contact.j = j;
+    for (int k = 0; k < 3; ++k)
+      contact.normal[k] = delta[k] / r;
+    contact.lever = 0.5 * r;
+    contact.normalDashpot = neck_averaging_
+                                ? stepAveragedNormalDashpot(c, g.equivalent_radius, radsum - r, update->dt)
+                                : normalDashpot(c, g.neck_radius);
+    contact.tangentialDashpot = tangential_ ? tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
+    contact.attraction = sinteringForce(c, g.equivalent_radius, g.neck_radius);
+    contacts_.push_back(contact);
+    geometry_.push_back(g);
+    overlap_.push_back(radsum - r);
+  });
 }
 
 void FixSinterImplicit::foldGhosts(double *vector) {

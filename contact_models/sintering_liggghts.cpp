@@ -138,25 +138,12 @@ void ContactCounts::count() {
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nall; ++i)
     counts[i] = 0.0;
-
-  const NeighList *list = force->pair->list;
-  double **x = atom->x;
-  const double *radius = atom->radius;
   const bool newton = force->newton_pair;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int *neighbours = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = neighbours[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double radsum = radius[i] + radius[j];
-      if (dx * dx + dy * dy + dz * dz >= radsum * radsum)
-        continue;
-      counts[i] += 1.0;
-      if (newton || j < nlocal)
-        counts[j] += 1.0;
-    }
-  }
+  forEachOverlappingPair(lmp, [&](int i, int j, const double *, double, double) {
+    counts[i] += 1.0;
+    if (newton || j < nlocal)
+      counts[j] += 1.0;
+  });
   if (newton)
     fix_->do_reverse_comm();
   fix_->do_forward_comm();

@@ -5,10 +5,16 @@
 #ifndef SINTERING_LIGGGHTS_H
 #define SINTERING_LIGGGHTS_H
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "atom.h"
 #include "fix_property_atom.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
 #include "pointers.h"
 #include "settings.h"
 #include "sintering_law.h"
@@ -75,6 +81,26 @@ public:
 private:
   LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;
 };
+
+// Calls visit(i, j, delta, r, radsum) for every pair of the pair style's neighbour list whose spheres
+// overlap (delta = x_i - x_j, r = |delta|, radsum = R_i + R_j; j may be a ghost).
+template <typename Visit> void forEachOverlappingPair(LAMMPS_NS::LAMMPS *lmp, Visit visit) {
+  const LAMMPS_NS::NeighList *list = lmp->force->pair->list;
+  double **x = lmp->atom->x;
+  const double *radius = lmp->atom->radius;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *neighbours = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = neighbours[jj] & NEIGHMASK;
+      const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+      const double radsum = radius[i] + radius[j];
+      if (rsq < radsum * radsum)
+        visit(i, j, delta, std::sqrt(rsq), radsum);
+    }
+  }
+}
 
 // What both sintering models hold: parameters, contact counts and the integrator settings
 //   implicitDashpot on|off (default on), stabilityCheck on|off (default on),
