@@ -9,6 +9,36 @@
 set -uo pipefail
 liggghts=$1 checker=$2 cases=$3 work=$4
 mkdir -p "$work" && cd "$work" || exit 2
+# judge NAME STATUS OUTPUT CHECK...: counts a run as finished (CHECK passes on its finite CSV), refused
+# (a message with advice) or failed (a stall, NaN, a wrong result, an error without advice).
+judge() {
+  local name=$1 status=$2 output=$3 verdict
+  shift 3
+  if ((status == 124)); then
+    echo "STALL  $name: no result within 120 s"; failures=$((failures + 1))
+  elif ((status == 0)); then
+    if grep -Eqi 'nan|inf' "$name.csv"; then
+      echo "NAN    $name"; failures=$((failures + 1))
+    elif ! verdict=$("$@" 2>&1); then
+      echo "WRONG  $name: $verdict" | head -3; failures=$((failures + 1))
+    else
+      finished=$((finished + 1))
+    fi
+  elif grep -Eq 'Choose timestep <=|Choose a smaller timestep|Stable here: massScaling >=|conjugate gradients stopped .*; raise' <<<"$output"; then
+    refused=$((refused + 1))
+    echo "refused $name: $(grep -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+|would move by [0-9.e+]+ radii|conjugate gradients stopped' <<<"$output" | head -1)"
+  else
+    echo "ERROR  $name (status $status) without advice:"; grep -m2 ERROR <<<"$output"; failures=$((failures + 1))
+  fi
+}
+
+# last_overlap_within NAME LOW HIGH: the last h of NAME.csv lies in (LOW, HIGH).
+last_overlap_within() {
+  local h
+  h=$(tail -1 "$1.csv" | cut -d, -f2)
+  awk -v h="$h" -v lo="$2" -v hi="$3" 'BEGIN { if (h > lo && h < hi) exit 0; print "h = " h; exit 1 }'
+}
+
 runs=0 finished=0 refused=0 failures=0
 for radius in 1e-6 100e-6; do
   for temperature in 1123.15 1353.15; do
@@ -28,24 +58,8 @@ for radius in 1e-6 100e-6; do
               -var cases "$cases" -var out "$name.csv" -var radius1 "$radius" -var radius2 "$radius" \
               -var temperature "$temperature" -var eta "$eta" -var beta "$beta" -var dt "$dt" -var h0 0.01 \
               -var tend "$tend" -var integrator "$integrator" 2>&1)
-            status=$?
-            if ((status == 124)); then
-              echo "STALL  $name: no result within 120 s"; failures=$((failures + 1))
-            elif ((status == 0)); then
-              if grep -Eqi 'nan|inf' "$name.csv"; then
-                echo "NAN    $name"; failures=$((failures + 1))
-              elif ! verdict=$("$checker" --csv "$name.csv" --radius1 "$radius" --radius2 "$radius" \
-                --temperature "$temperature" --beta "$beta" --dt "$dt" --h0 0.01 --max-final-tolerance 1e300 2>&1); then
-                echo "WRONG  $name: $verdict" | head -3; failures=$((failures + 1))
-              else
-                finished=$((finished + 1))
-              fi
-            elif grep -Eq 'Choose timestep <=|Stable here: massScaling >=|conjugate gradients stopped .*; raise' <<<"$output"; then
-              refused=$((refused + 1))
-              echo "refused $name: $(grep -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+|conjugate gradients stopped' <<<"$output" | head -1)"
-            else
-              echo "ERROR  $name (status $status) without advice:"; grep -m2 ERROR <<<"$output"; failures=$((failures + 1))
-            fi
+            judge "$name" $? "$output" "$checker" --csv "$name.csv" --radius1 "$radius" --radius2 "$radius" \
+              --temperature "$temperature" --beta "$beta" --dt "$dt" --h0 0.01 --max-final-tolerance 1e300
           done
         done
       done
@@ -67,25 +81,10 @@ for integrator in explicit implicit quasistatic; do
         -var cases "$cases" -var out "$name.csv" -var beta "$beta" -var dt "$dt" -var h0 "$gap" -var un0 "$approach" \
         -var tend 2e4 -var integrator "$integrator" 2>&1)
       status=$?
-      last=$(tail -1 "$name.csv" 2>/dev/null)
-      h_end=$(cut -d, -f2 <<<"$last")
-      if ((status == 124)); then
-        echo "STALL  $name"; failures=$((failures + 1))
-      elif ((status == 0)); then
-        if grep -Eqi 'nan|inf' "$name.csv"; then
-          echo "NAN    $name"; failures=$((failures + 1))
-        elif [[ $gap == -0.001 ]] && ! awk -v h="$h_end" 'BEGIN { exit !(h > 0) }'; then
-          echo "WRONG  $name: the new contact did not sinter (h = $h_end)"; failures=$((failures + 1))
-        elif [[ $gap == -0.5 ]] && ! awk -v h="$h_end" 'BEGIN { exit !(h < -0.1 * 22e-6) }'; then
-          echo "WRONG  $name: isolated spheres moved into contact (h = $h_end)"; failures=$((failures + 1))
-        else
-          finished=$((finished + 1))
-        fi
-      elif grep -Eq 'Choose timestep <=|Stable here: massScaling >=' <<<"$output"; then
-        refused=$((refused + 1))
-        echo "refused $name: $(grep -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+' <<<"$output" | head -1)"
-      else
-        echo "ERROR  $name (status $status) without advice:"; grep -m2 ERROR <<<"$output"; failures=$((failures + 1))
+      if [[ $gap == -0.001 ]]; then # the new contact sinters
+        judge "$name" $status "$output" last_overlap_within "$name" 0 1
+      else # the isolated spheres stay apart
+        judge "$name" $status "$output" last_overlap_within "$name" -1 -2.2e-6
       fi
     done
   done
