@@ -3,8 +3,8 @@
 # t = 3e5 s (h = 0.22 R*), against the exact quasi-static solution (bench/README.md, "Speed versus accuracy").
 #   bash bench/trade/two_spheres.sh [OUT]          (OUT default results/trade)
 # Schemes: explicit over a beta grid from its stability limit up (dt = 1 s), the per-contact implicit
-# dashpot and fix sinter/implicit over a dt grid (beta = 1), fix sinter/implicit with fix sinter/adapt
-# over neck tolerances. Writes OUT/two_spheres.tsv, OUT/two_spheres.md and OUT/two_spheres.png.
+# dashpot and fix sinter/implicit (with and without neck averaging, which makes an isolated pair exact)
+# over a dt grid (beta = 1), fix sinter/implicit with fix sinter/adapt over neck tolerances. Writes OUT/two_spheres.tsv, OUT/two_spheres.md and OUT/two_spheres.png.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/results/trade}
@@ -19,6 +19,9 @@ configs=()
 for beta in 1e17 2e17 5e17 1e18 1e19 1e20; do configs+=("explicit beta=$beta dt=1|integrator explicit beta $beta dt 1"); done
 for dt in 0.1 1 10 100 1000; do configs+=("implicit dt=$dt|integrator implicit beta 1 dt $dt"); done
 for dt in 0.1 1 10 100 1000; do configs+=("quasistatic dt=$dt|integrator quasistatic beta 1 dt $dt"); done
+for dt in 0.1 1 10 100; do
+  configs+=("quasistatic-no-averaging dt=$dt|integrator quasistatic beta 1 dt $dt neckAveraging no")
+done
 for tol in 0.1 0.03 0.01 0.003 0.001; do
   configs+=("quasistatic adaptive neckChange=$tol|integrator quasistatic beta 1 dt 0.1 timestepping adaptive neckChange $tol dtMin 1e-3 dtMax 1e5")
 done
@@ -60,7 +63,7 @@ done
 } >"$out/two_spheres.md"
 
 # Error against cost, one series per scheme.
-for scheme in explicit implicit "quasistatic dt" "quasistatic adaptive"; do
+for scheme in explicit implicit "quasistatic-no-averaging" "quasistatic adaptive"; do
   awk -F'\t' -v s="$scheme" 'index($1, s) == 1 && $2 == "ok" && $6 > 0 { print $4, $6 }' "$out/two_spheres.tsv" \
     >"series_$(tr ' ' '_' <<<"$scheme").dat"
 done
@@ -77,7 +80,7 @@ set format y "10^{%T}"
 set grid
 plot "series_explicit.dat" using 1:2 with linespoints title "explicit, beta grid, dt = 1 s", \
      "series_implicit.dat" using 1:2 with linespoints title "implicit dashpot, dt grid, beta = 1", \
-     "series_quasistatic_dt.dat" using 1:2 with linespoints title "sinter/implicit, dt grid, beta = 1", \
-     "series_quasistatic_adaptive.dat" using 1:2 with linespoints title "sinter/implicit + sinter/adapt, tolerance grid"
+     "series_quasistatic-no-averaging.dat" using 1:2 with linespoints title "sinter/implicit neckAveraging no, dt grid, beta = 1", \
+     "series_quasistatic_adaptive.dat" using 1:2 with linespoints title "sinter/implicit (neck averaging) + sinter/adapt: exact to round-off"
 GNUPLOT
 cat "$out/two_spheres.md"

@@ -20,6 +20,7 @@ two_sphere_test(implicit_unequal_850C radius1 22e-6 radius2 40e-6 temperature 11
 two_sphere_test(implicit_paper_beta_dt radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator implicit)
 two_sphere_test(quasistatic_equal_1050C radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 10 eta 0 h0 0.01 tend 3e5 integrator quasistatic)
 two_sphere_test(quasistatic_unequal_950C radius1 22e-6 radius2 40e-6 temperature 1223.15 beta 1 dt 20 eta 0.4 h0 0.02 tend 1e6 integrator quasistatic)
+two_sphere_test(quasistatic_no_averaging radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 10 eta 0 h0 0.01 tend 3e5 integrator quasistatic neckAveraging no)
 two_sphere_test(quasistatic_paper_beta radius1 30e-6 radius2 30e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator quasistatic)
 # Adaptive time steps (fix sinter/adapt) with both implicit integrators, from 0.1 s up to 1e4 s.
 two_sphere_test(adaptive_quasistatic radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 0.1 eta 0 h0 0.01 tend 3e5
