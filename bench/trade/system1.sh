@@ -56,13 +56,14 @@ configs=(
   "implicit beta=6.25e14 dt=5|-var integrator implicit -var beta 6.25e14 -var dt 5"
   "implicit beta=6.25e14 dt=1|-var integrator implicit -var beta 6.25e14 -var dt 1"
   "implicit beta=1e13 dt=0.1|-var integrator implicit -var beta 1e13 -var dt 0.1"
+  "explicit beta=1e15 dt=0.001|-var integrator explicit -var beta 1e15 -var dt 0.001"
   "explicit beta=1e16 dt=0.01|-var integrator explicit -var beta 1e16 -var dt 0.01"
   "explicit beta=1e17 dt=0.1|-var integrator explicit -var beta 1e17 -var dt 0.1"
   "explicit beta=1e18 dt=1|-var integrator explicit -var beta 1e18 -var dt 1"
   "explicit beta=3e18 dt=1|-var integrator explicit -var beta 3e18 -var dt 1"
   "explicit beta=1e19 dt=1|-var integrator explicit -var beta 1e19 -var dt 1"
 )
-((quick)) && configs=("${configs[0]}" "${configs[6]}" "${configs[9]}")
+((quick)) && configs=("${configs[0]}" "${configs[6]}" "${configs[12]}")
 
 # Reference curves: D(t), and variance against densification from sinter-post.
 "$post" --csv "$work/reference.post.csv" "$work/reference/sinter.dump" >/dev/null 2>&1
