@@ -47,6 +47,9 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
       require(value > 0.0, "(0, inf) s");
       dt_max_ = value;
       has_max = true;
+    } else if (key == "displacement") {
+      require(value > 0.0, "(0, inf) radii");
+      displacement_ = value;
     } else if (key == "until") {
       require(value > 0.0, "(0, inf) s");
       until_ = value;
@@ -101,10 +104,24 @@ double FixSinterAdapt::largestNeckRate() {
   return global;
 }
 
+double FixSinterAdapt::largestSpeedPerRadius() {
+  double largest = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double *v = atom->v[i];
+    largest = std::max(largest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) / atom->radius[i]);
+  }
+  double global = 0.0;
+  MPI_Allreduce(&largest, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
+}
+
 void FixSinterAdapt::end_of_step() {
   const double rate = largestNeckRate();
   last_change_ = rate * update->dt;
   double dt = rate > 0.0 ? neck_change_ / rate : dt_max_;
+  const double speed = largestSpeedPerRadius();
+  if (speed > 0.0)
+    dt = std::min(dt, displacement_ / speed);
   dt = std::min({dt, kMaxGrowth * update->dt, dt_max_});
   dt = std::max(dt, dt_min_);
   // Past `until` (the rest of a run chunk) the steps shrink to dtMin, so that time hardly advances.

@@ -1,11 +1,12 @@
-// fix ID all sinter/adapt neckChange TOL dtMin DTMIN dtMax DTMAX [neckFloor F] [until T]
+// fix ID all sinter/adapt neckChange TOL dtMin DTMIN dtMax DTMAX [neckFloor F] [displacement D] [until T]
 //
 // Adaptive time step that follows the sintering kinetics: after every step the next dt is chosen so
 // that the largest relative change of any neck in one step, |da/dt| dt / a with da/dt = R* (dh/dt) / a
 // (Coble, a^2 = 2 R* h), stays at TOL; dt grows by at most a factor 2 per step and stays in
 // [DTMIN, DTMAX]. Necks smaller than F R* (default F = 0.05) do not limit dt: their relative growth
 // diverges as they form, fix sinter/implicit steps over their formation with the exact pair solution,
-// and the models' maxOverlapChange check guards the other integrators. With `until T` the steps also
+// and the models' maxOverlapChange check guards the other integrators. dt also keeps the largest
+// displacement of a particle per step below D radii (default 0.01). With `until T` the steps also
 // end exactly at the simulated time T (s), and take DTMIN after it.
 // Global vector for thermo output: [1] dt, [2] largest relative neck change of the last step,
 // [3] simulated time.
@@ -28,6 +29,7 @@ public:
 
 private:
   double largestNeckRate();
+  double largestSpeedPerRadius();
 
   Parameters parameters_;
   double neck_change_ = 0.0;
@@ -35,6 +37,7 @@ private:
   double dt_max_ = 0.0;
   double neck_floor_ = 0.05;
   double until_ = -1.0;
+  double displacement_ = 0.01;
   double last_change_ = 0.0;
 };
 
