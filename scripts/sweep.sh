@@ -16,6 +16,9 @@
 #                                   R and lower T
 #                          explicit as inertia but with the paper's explicit dashpot (stops with an error
 #                                   where c dt / m > 2)
+#                          massless the true massless limit: fix sinter/implicit (-var integrator quasistatic),
+#                                   beta = 1, dt = 64 s scaled with tau (within 0.1 % of dt -> 0 in D(t) on
+#                                   System 1, bench/trade/system1.sh), CG tolerance 1e-6; ~10x slower than qs
 #                          paper    beta = 1e12, dt = 1 s (the paper's), implicit dashpot (explicit is unstable
 #                                   at once), default maxOverlapChange 1 (which stops it); capped at 400000 steps
 #     --jobs N           LIGGGHTS processes side by side (default: number of cores)
@@ -166,7 +169,12 @@ regime_args() { # REGIME R T
     if (reg == "inertia") beta = 1e19
     if (reg == "explicit") { beta = 1e19; integ = "explicit" }
     if (reg == "paper") { beta = 1e12; dt = 1; maxs = 400000; ev = every * 5; moc = 1 }
-    printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s -var maxOverlapChange %g\n", dt, beta, integ, maxs, ev, endDens, moc
+    extra = ""
+    if (reg == "massless") {
+      beta = 1; integ = "quasistatic"; dt = dt * 64 / 5; ev = int(every / 12.8); if (ev < 1) ev = 1
+      extra = " -var cgTolerance 1e-6 -var cgMaxIterations 20000"
+    }
+    printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s -var maxOverlapChange %g%s\n", dt, beta, integ, maxs, ev, endDens, moc, extra
   }'
 }
 
