@@ -31,7 +31,7 @@ run() { # name, then -var pairs
   local start status
   start=$(date +%s.%N)
   (cd "$root" && stdbuf -oL "$exe" -in cases/system1/in.system1 -var stage sinter -var packfile "$work/pack.restart" \
-    -var out "$work/$name" -var endDensification "$end" -var checkEvery 20 -var vtkEvery 100000000 \
+    -var out "$work/$name" -var endDensification "$end" -var checkEvery 20 -var vtkEvery 100000000 -var maxSteps 100000000 \
     -log "$work/$name.log" "$@" >"$work/$name.screen" 2>&1)
   status=$?
   awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.2f\n", e - s }' >"$work/$name.wall"
@@ -123,7 +123,7 @@ set ylabel "max error of D(t) / D_{end}"
 set title "System 1 (1185 spheres, 22 {/Symbol m}m, 1050 C, {/Symbol h} = 0.001) to (D-D_0)/D_0 = $end: error against cost"
 set key top right inside box opaque
 set grid
-plot "$work/series_explicit.dat" using 1:2 with linespoints title "explicit, beta grid, dt = 1 s", \
+plot "$work/series_explicit.dat" using 1:2 with linespoints title "explicit, beta grid (dt = 1e-18 s x beta)", \
      "$work/series_implicit_beta.dat" using 1:2 with linespoints title "implicit dashpot", \
      "$work/series_sinter_implicit_dt.dat" using 1:2 with linespoints title "sinter/implicit, dt grid, beta = 1", \
      "$work/series_sinter_implicit_adaptive.dat" using 1:2 with linespoints title "sinter/implicit + sinter/adapt"
