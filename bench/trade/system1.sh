@@ -53,6 +53,7 @@ configs=(
   "sinter/implicit dt=64|${qs[*]} -var dt 64"
   "sinter/implicit adaptive neckChange=0.03|${qs[*]} -var dt 0.01 -var timestepping adaptive -var neckChange 0.03 -var neckFloor 0.05 -var dtMin 1e-4 -var dtMax 1000"
   "sinter/implicit adaptive neckChange=0.1|${qs[*]} -var dt 0.01 -var timestepping adaptive -var neckChange 0.1 -var neckFloor 0.05 -var dtMin 1e-4 -var dtMax 1000"
+  "sinter/implicit adaptive neckChange=0.3 neckFloor=0.2|${qs[*]} -var dt 0.01 -var timestepping adaptive -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.02 -var dtMin 1e-4 -var dtMax 1000"
   "implicit beta=6.25e14 dt=5|-var integrator implicit -var beta 6.25e14 -var dt 5"
   "implicit beta=6.25e14 dt=1|-var integrator implicit -var beta 6.25e14 -var dt 1"
   "implicit beta=1e13 dt=0.1|-var integrator implicit -var beta 1e13 -var dt 0.1"
@@ -63,7 +64,7 @@ configs=(
   "explicit beta=3e18 dt=1|-var integrator explicit -var beta 3e18 -var dt 1"
   "explicit beta=1e19 dt=1|-var integrator explicit -var beta 1e19 -var dt 1"
 )
-((quick)) && configs=("${configs[0]}" "${configs[6]}" "${configs[12]}")
+((quick)) && configs=("${configs[0]}" "${configs[7]}" "${configs[13]}")
 
 # Reference curves: D(t), and variance against densification from sinter-post.
 "$post" --csv "$work/reference.post.csv" "$work/reference/sinter.dump" >/dev/null 2>&1
