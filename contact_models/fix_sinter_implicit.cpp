@@ -30,6 +30,13 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), parameters_(lmp) {
   if (igroup != 0)
     error->fix_error(FLERR, this, "must be applied to group all (every particle takes part in the solve)");
+  auto readNonNegative = [&](const std::string &key, const std::string &value) {
+    const double number = force->numeric(FLERR, value.c_str());
+    if (!(number >= 0.0) || !std::isfinite(number))
+      error->fix_error(FLERR, this,
+                       (key + " = " + value + " is outside the accepted range [0, inf)").c_str());
+    return number;
+  };
   for (int k = 3; k < narg; k += 2) {
     if (k + 1 >= narg)
       error->fix_error(FLERR, this, (std::string("missing value after '") + arg[k] + "'").c_str());
@@ -51,19 +58,13 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
       else
         error->fix_error(FLERR, this, ("preconditioner = " + value + " is not one of mass, jacobi").c_str());
     } else if (key == "maxDisplacement") {
-      max_displacement_ = force->numeric(FLERR, arg[k + 1]);
-      if (!(max_displacement_ >= 0.0) || !std::isfinite(max_displacement_))
-        error->fix_error(FLERR, this,
-                         ("maxDisplacement = " + value + " is outside the accepted range [0, inf)").c_str());
+      max_displacement_ = readNonNegative(key, value);
     } else if (key == "neckAveraging") {
       if (value != "yes" && value != "no")
         error->fix_error(FLERR, this, ("neckAveraging = " + value + " is not one of yes, no").c_str());
       neck_averaging_ = value == "yes";
     } else if (key == "maxOverlapChange") {
-      max_overlap_change_ = force->numeric(FLERR, arg[k + 1]);
-      if (!(max_overlap_change_ >= 0.0) || !std::isfinite(max_overlap_change_))
-        error->fix_error(FLERR, this,
-                         ("maxOverlapChange = " + value + " is outside the accepted range [0, inf)").c_str());
+      max_overlap_change_ = readNonNegative(key, value);
     } else {
       error->fix_error(FLERR, this, ("unknown keyword '" + key + "'").c_str());
     }

@@ -35,6 +35,20 @@ std::string missingMessage(const ParameterSpec &spec, const char *caller) {
     out << " or as an equal-style variable '" << kTemperatureVariable << "' for a heating schedule";
   return out.str();
 }
+
+// Stops with `caller: problem` (and `context`) when the value is outside the range of its specification.
+void requireValid(Error *error, const ParameterSpec &spec, double value, const char *caller,
+                  const std::string &context = "") {
+  const std::string problem = checkValue(spec, value);
+  if (!problem.empty())
+    error->all(FLERR, (std::string(caller) + ": " + problem + context).c_str());
+}
+
+// "atom I with atom J" or "atom I with a wall".
+std::string contactName(int atom_i, int atom_j, bool wall) {
+  return "atom " + std::to_string(atom_i) + " with " +
+         (wall ? std::string("a wall") : "atom " + std::to_string(atom_j));
+}
 } // namespace
 
 FixPropertyGlobal *Parameters::findScalar(const ParameterSpec &spec, const char *caller) {
@@ -49,12 +63,8 @@ double Parameters::readPairValue(const ParameterSpec &spec, int itype, int jtype
   if (!fix)
     error->all(FLERR, missingMessage(spec, caller).c_str());
   const double value = fix->compute_array(itype - 1, jtype - 1);
-  const std::string problem = checkValue(spec, value);
-  if (!problem.empty()) {
-    std::ostringstream out;
-    out << caller << ": " << problem << " for atom types " << itype << " " << jtype;
-    error->all(FLERR, out.str().c_str());
-  }
+  requireValid(error, spec, value, caller,
+               " for atom types " + std::to_string(itype) + " " + std::to_string(jtype));
   return value;
 }
 
@@ -91,16 +101,12 @@ void Parameters::connect(const char *caller, bool tangential) {
     error->all(FLERR, missingMessage(kTemperature, caller).c_str());
   if (temperature) {
     constant_temperature_ = temperature->compute_scalar();
-    const std::string problem = checkValue(kTemperature, constant_temperature_);
-    if (!problem.empty())
-      error->all(FLERR, (std::string(caller) + ": " + problem).c_str());
+    requireValid(error, kTemperature, constant_temperature_, caller);
   }
 
   FixPropertyGlobal *scaling = findScalar(kMassScaling, caller);
   mass_scaling_ = scaling ? scaling->compute_scalar() : 1.0;
-  const std::string problem = checkValue(kMassScaling, mass_scaling_);
-  if (!problem.empty())
-    error->all(FLERR, (std::string(caller) + ": " + problem).c_str());
+  requireValid(error, kMassScaling, mass_scaling_, caller);
 
   update_step_ = -1;
 }
@@ -165,10 +171,10 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
                            double dt, double mass, double mass_scaling, double neck_ratio) {
   const double ratio = stabilityNumber(dashpot, dt, mass);
   std::ostringstream out;
-  out << "sintering: explicit " << which << " dashpot unstable at the contact of atom " << atom_i << " with "
-      << (wall ? "a wall" : "atom ") << (wall ? "" : std::to_string(atom_j)) << ": c dt / m = " << ratio
-      << " > " << kExplicitStabilityLimit << " (c = " << dashpot << " N s/m, m = " << mass
-      << " kg, dt = " << dt << " s, a/R* = " << neck_ratio << ", massScaling = " << mass_scaling
+  out << "sintering: explicit " << which << " dashpot unstable at the contact of "
+      << contactName(atom_i, atom_j, wall) << ": c dt / m = " << ratio << " > " << kExplicitStabilityLimit
+      << " (c = " << dashpot << " N s/m, m = " << mass << " kg, dt = " << dt << " s, a/R* = " << neck_ratio
+      << ", massScaling = " << mass_scaling
       << "). Stable here: massScaling >= " << mass_scaling * ratio / kExplicitStabilityLimit
       << " (the densities scaled accordingly) or timestep <= " << kExplicitStabilityLimit * mass / dashpot
       << " s; the neck keeps growing, so allow a margin, or use 'implicitDashpot on'";
@@ -178,10 +184,10 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
 void reportOverlapJump(LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall, double ratio,
                        double limit, double overlap, double equivalent_radius, double dt) {
   std::ostringstream out;
-  out << who << ": the overlap of the contact of atom " << atom_i << " with " << (wall ? "a wall" : "atom ")
-      << (wall ? "" : std::to_string(atom_j)) << " would change by " << ratio << " times max(h, "
-      << kOverlapFloor << " R*) in one step (h = " << overlap << " m, R* = " << equivalent_radius
-      << " m, dt = " << dt << " s), more than maxOverlapChange = " << limit
+  out << who << ": the overlap of the contact of " << contactName(atom_i, atom_j, wall) << " would change by "
+      << ratio << " times max(h, " << kOverlapFloor << " R*) in one step (h = " << overlap
+      << " m, R* = " << equivalent_radius << " m, dt = " << dt
+      << " s), more than maxOverlapChange = " << limit
       << ": the time step jumps over the neck kinetics (a new contact, or too small a mass). Choose timestep "
          "<= "
       << dt * limit / ratio << " s, fix sinter/adapt for an adaptive time step, or a larger massScaling";
