@@ -5,20 +5,28 @@
 #     FIGURE: fig3 fig4 fig5 (Figs. 5-6) fig7 fig8 fig9 (Figs. 9-10) fig11 fig12 fig13 all
 #   options:
 #     --quick            small mode: 1/8 of the particles, to (D-D0)/D0 = 0.10 (a smoke test in minutes)
-#     --regimes LIST     comma-separated, default qs,inertia:
-#                          qs       quasi-static ("massless") limit: implicit dashpot, dt = 5 s scaled with the
-#                                   time unit tau ~ R^4/Delta_b(T), beta = 6.25e14 (dt/5 s)^2 (22 um/R)^3
-#                                   (bounds the first-step overlap jump of a new contact to ~0.01 R; the
-#                                   model's maxOverlapChange check is set to 2 so that rare contacts just
-#                                   above that bound do not stop the run; docs/cases.md)
-#                          inertia  same dt, beta = 1e19 for every case (one beta for all, as in the paper),
-#                                   implicit dashpot: inertial lag ~10 % at 22 um / 1050 C, less for larger
-#                                   R and lower T
+#     --regimes LIST     comma-separated, default massless,massive:
+#                          massless the massless limit (real masses): fix sinter/implicit (-var integrator
+#                                   quasistatic), beta = 1, CG tolerance 1e-6, with fix sinter/adapt:
+#                                   dt = DT = 64 s scaled with tau ~ R^4/Delta_b(T) (fixed DT is within 0.1 %
+#                                   of dt -> 0 in D(t) on System 1, bench/trade/system1.sh), except that the
+#                                   step is cut so that no particle moves more than 0.01 radii in one step
+#                                   (nearly free mechanisms: loose packings, eta = 0, some packings at the
+#                                   start); the run starts at DT/4096 and doubles the step up to DT; the
+#                                   solver's own refusal (maxDisplacement) is set to 0.25 radii
+#                          massive  inertia, integrated without numerical lag: fix sinter/implicit with
+#                                   beta = 1e19 for every case (one beta for all, as in the paper), fixed
+#                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
+#                                   massless one by 12 % at 60000 s (time to 0.34: +8 %); the inertial lag
+#                                   falls like beta Delta_b^2 / R^5 (larger R, lower T)
+#                          qs       the older "quasi-static" regime: implicit per-contact dashpot, dt = 5 s
+#                                   scaled with tau, beta = 6.25e14 (dt/5 s)^2 (22 um/R)^3 (bounds the
+#                                   first-step overlap jump of a new contact to ~0.01 R; maxOverlapChange 2);
+#                                   15 % off the massless limit in D(t) (the per-contact dashpot relaxes the
+#                                   coupled contacts like one Jacobi sweep per step; docs/cases.md)
+#                          inertia  as qs with beta = 1e19 for every case: inertia plus that dashpot lag
 #                          explicit as inertia but with the paper's explicit dashpot (stops with an error
 #                                   where c dt / m > 2)
-#                          massless the true massless limit: fix sinter/implicit (-var integrator quasistatic),
-#                                   beta = 1, dt = 64 s scaled with tau (within 0.1 % of dt -> 0 in D(t) on
-#                                   System 1, bench/trade/system1.sh), CG tolerance 1e-6; ~10x slower than qs
 #                          paper    beta = 1e12, dt = 1 s (the paper's), implicit dashpot (explicit is unstable
 #                                   at once), default maxOverlapChange 1 (which stops it); capped at 400000 steps
 #     --jobs N           LIGGGHTS processes side by side (default: number of cores)
@@ -57,6 +65,14 @@ postprocess_run() {
   [[ $rows == "$frames" ]] && return 0
   dt=$(sed -n 's/.* dt=\([^ ]*\) .*/\1/p' "$dir/summary.txt")
   "$post" --intersect --csv "$dir/post.csv" --dt "$dt" "$dir/sinter.dump" 2> "$dir/post.err" || return 0
+  # the time column from the run's own log (densification.csv, written at the dumped steps): with an
+  # adaptive time step (massless regime) step x dt is not the simulated time; a frame without a logged
+  # time (none expected) gets an empty time
+  if [[ -s $dir/densification.csv ]]; then
+    awk -F, -v OFS=, 'NR == FNR { if (FNR > 1) t[$1] = $2; next }
+      FNR == 1 { print; next } { $2 = ($1 in t) ? t[$1] : ($1 == 0 ? 0 : ""); print }' \
+      "$dir/densification.csv" "$dir/post.csv" > "$dir/post.csv.tmp" && mv "$dir/post.csv.tmp" "$dir/post.csv"
+  fi
   awk -F, 'NR == 2 { n0 = $3 } END { print n0 - $3 }' "$dir/post.csv" > "$dir/lost.txt"
 }
 
@@ -102,7 +118,7 @@ if [[ ${1:-} == --job ]]; then
 fi
 
 # ---------------------------------------------------------------- options
-quick="" regimes=qs,inertia jobs=$(nproc) results=$root/results dry="" figures=()
+quick="" regimes=massless,massive jobs=$(nproc) results=$root/results dry="" figures=()
 while (($#)); do
   case $1 in
     --quick) quick=1 ;;
@@ -170,9 +186,15 @@ regime_args() { # REGIME R T
     if (reg == "explicit") { beta = 1e19; integ = "explicit" }
     if (reg == "paper") { beta = 1e12; dt = 1; maxs = 400000; ev = every * 5; moc = 1 }
     extra = ""
-    if (reg == "massless") {
-      beta = 1; integ = "quasistatic"; dt = dt * 64 / 5; ev = int(every / 12.8); if (ev < 1) ev = 1
+    if (reg == "massless" || reg == "massive") {
+      integ = "quasistatic"; dt = dt * 64 / 5; ev = int(every / 12.8); if (ev < 1) ev = 1
       extra = " -var cgTolerance 1e-6 -var cgMaxIterations 20000"
+    }
+    if (reg == "massive") beta = 1e19
+    if (reg == "massless") {
+      beta = 1
+      extra = extra sprintf(" -var timestepping adaptive -var dtMax %.6g -var dtMin %.6g -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.01 -var maxDisplacement 0.25", dt, dt * 1e-8)
+      dt = dt / 4096
     }
     printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s -var maxOverlapChange %g%s\n", dt, beta, integ, maxs, ev, endDens, moc, extra
   }'
@@ -235,6 +257,34 @@ for fig in $(printf '%s\n' "${figures[@]}" | sed 's/^fig6$/fig5/; s/^fig10$/fig9
         || echo "sweep: postprocess/plot failed for $fig $reg"
     else
       "$root/scripts/sweep_plot.sh" "$fig" "$out" "$results/$fig/$reg" "$reg" > /dev/null || echo "sweep: plotting $fig $reg failed"
+    fi
+    # figures with three packings per curve: also the mean over the packings at equal densification
+    # (scripts/packing_mean.py): DIR/FIGURE/REGIME-mean.csv (first column the group), REGIME-mean/*.png,
+    # REGIME-mean/GROUP.csv and GROUP_sd.csv (standard deviation over the packings)
+    case $fig in fig11|fig12|fig13) ;; *) continue ;; esac
+    declare -A group_files=()
+    groups=()
+    for curve in "${curves[@]}"; do
+      label=${curve%%=*} group=$(sed -E 's/ ?(seed|packing) [0-9]+//' <<< "${curve%%=*}")
+      [[ -n $group ]] || group=packings
+      [[ -n ${group_files[$group]:-} ]] || groups+=("$group")
+      group_files[$group]+=" ${curve#*=}"
+    done
+    meandir=$results/$fig/$reg-mean mean_curves=()
+    mkdir -p "$meandir"
+    echo "label,step,time,n,densification,variance,theta_mean_deg,coordination_mean" > "$meandir.csv"
+    for group in "${groups[@]}"; do
+      read -r -a files <<< "${group_files[$group]}"
+      ((${#files[@]} >= 2)) || continue
+      gcsv=$meandir/${group// /_}.csv
+      python3 "$root/scripts/packing_mean.py" "$gcsv" "${files[@]}" || { echo "sweep: packing_mean.py failed for $fig $reg $group"; continue; }
+      awk -v l="$group (mean of ${#files[@]})" 'NR > 1 { print l "," $0 }' "$gcsv" >> "$meandir.csv"
+      mean_curves+=("$group (mean of ${#files[@]})=$gcsv")
+    done
+    unset group_files
+    if ((${#mean_curves[@]})) && [[ -x $root/postprocess/plot ]]; then
+      "$root/postprocess/plot" -o "$meandir" --title "$fig, regime $reg, mean over packings" "${mean_curves[@]}" > /dev/null \
+        || echo "sweep: postprocess/plot failed for $fig $reg (means)"
     fi
   done
   echo "sweep: $fig -> $(cd "$results/$fig" && ls -d -- * */*.png 2>/dev/null | tr '\n' ' ')"
