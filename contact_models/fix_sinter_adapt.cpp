@@ -86,7 +86,8 @@ double FixSinterAdapt::largestNeckRate() {
   const double *radius = atom->radius;
   const int *type = atom->type;
   double largest = 0.0;
-  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double r, double radsum) {
+  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double rsq, double radsum) {
+    const double r = std::sqrt(rsq);
     const ContactGeometry g =
         contactGeometry(parameters_.at(type[i], type[j]), false, radius[i], radius[j], radsum - r);
     // Necks below the floor are left to the integrator (fix sinter/implicit steps over their formation

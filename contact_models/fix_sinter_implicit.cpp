@@ -22,9 +22,7 @@ using namespace LAMMPS_NS;
 namespace sintering {
 namespace liggghts {
 
-namespace {
-constexpr double kSphereInertia = 0.4; // I = 2/5 m r^2, as LIGGGHTS integrates spheres
-}
+namespace {}
 
 FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), parameters_(lmp) {
@@ -104,7 +102,8 @@ void FixSinterImplicit::gatherContacts() {
   overlap_.clear();
   const double *radius = atom->radius;
   const int *type = atom->type;
-  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double r, double radsum) {
+  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double rsq, double radsum) {
+    const double r = std::sqrt(rsq);
     const Coefficients &c = parameters_.at(type[i], type[j]);
     const ContactGeometry g = contactGeometry(c, false, radius[i], radius[j], radsum - r);
     DashpotContact contact{};

@@ -6,7 +6,9 @@
 
 #include "atom.h"
 #include "contact_models.h"
+#include "fix_wall_gran.h"
 #include "normal_model_base.h"
+#include "pair_gran.h"
 #include "sintering_liggghts.h"
 #include "update.h"
 
@@ -16,11 +18,11 @@ namespace ContactModels {
 template <> class NormalModel<NORMAL_SINTERING> : public NormalModelBase {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *cmb)
-      : NormalModelBase(lmp, hsetup, cmb), state_(lmp), wall_(cmb->is_wall()) {}
+      : NormalModelBase(lmp, hsetup, cmb), state_(lmp), owner_(hsetup), wall_(cmb->is_wall()) {}
 
   void registerSettings(Settings &settings) { state_.registerSettings(settings); }
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
-  void connectToProperties(PropertyRegistry &) { state_.connect("model sintering", false); }
+  void connectToProperties(PropertyRegistry &) { state_.connect("model sintering", tangentialIsSintering()); }
   double stressStrainExponent() { return 1.0; }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {
@@ -38,26 +40,30 @@ public:
     const liggghts::ContactGeometry g =
         liggghts::contactGeometry(c, sidata.is_wall, sidata.radi, sidata.radj, sidata.deltan);
     const double dashpot = normalDashpot(c, g.neck_radius);
+    // The dashpots of Eqs. (2a) and (2b) of this contact, for the tangential model that runs next
+    // (eta = 0 without `tangential sintering`).
+    sidata.gamman = dashpot;
+    sidata.gammat = tangentialDashpot(c, g.equivalent_radius, g.neck_radius);
+
     const double dt = update->dt;
-    const liggghts::ContactCounts &z = state_.contacts;
-    const double mass = sidata.is_wall ? contactMass(sidata.mi, z.at(sidata.i) + 1, 1)
-                                       : contactMass(sidata.meff, z.at(sidata.i), z.at(sidata.j));
-    if (state_.unstable(dashpot, dt, mass))
+    const double pair_mobility = 1.0 / sidata.meff; // a wall's meff is the sphere's mass
+    const double mobility = pair_mobility * state_.contacts.sharing(sidata.i, sidata.j, sidata.is_wall);
+    if (state_.unstable(dashpot, dt, mobility))
       liggghts::reportUnstableDashpot(
           lmp, "normal", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
-          dashpot, dt, mass, state_.parameters.massScaling(), g.neck_radius / g.equivalent_radius);
+          dashpot, dt, mobility, state_.parameters.massScaling(), g.neck_radius / g.equivalent_radius);
 
     // Eq. (2a) with dh/dt = -vn (vn > 0 separating), positive = repulsive along en = (xi - xj)/r.
     const double fn = (-dashpot * sidata.vn - sinteringForce(c, g.equivalent_radius, g.neck_radius)) *
-                      state_.gain(dashpot, dt, mass);
+                      state_.gain(dashpot, dt, mobility);
     sidata.Fn = fn;
 
     // The overlap rate after this step's kick of the pair alone, dh/dt = -(vn + dt fn / meff).
-    const double overlap_rate = -(sidata.vn + dt * fn / sidata.meff);
-    const double ratio = overlapChangeRatio(overlap_rate, dt, sidata.deltan, g.equivalent_radius);
-    if (state_.jumps(ratio))
+    const double overlap_rate = -(sidata.vn + dt * fn * pair_mobility);
+    if (state_.jumps(overlap_rate, dt, sidata.deltan, g.equivalent_radius))
       liggghts::reportOverlapJump(lmp, "sintering", atom->tag[sidata.i],
-                                  sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall, ratio,
+                                  sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
+                                  overlapChangeRatio(overlap_rate, dt, sidata.deltan, g.equivalent_radius),
                                   state_.max_overlap_change, sidata.deltan, g.equivalent_radius, dt);
 
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
@@ -68,7 +74,17 @@ public:
   }
 
 private:
+  // Whether the pair style or wall that owns this model pairs it with `tangential sintering`.
+  bool tangentialIsSintering() const {
+    if (auto *pair = dynamic_cast<LAMMPS_NS::PairGran *>(owner_))
+      return pair->contact_match("tangential", "sintering");
+    if (auto *wall = dynamic_cast<LAMMPS_NS::FixWallGran *>(owner_))
+      return wall->contact_match("tangential", "sintering");
+    return false;
+  }
+
   sintering::liggghts::ModelState state_;
+  IContactHistorySetup *owner_;
   bool wall_;
 };
 

@@ -67,24 +67,35 @@ inline double tangentialDashpot(const Coefficients &c, double equivalent_radius,
 // that a contact that just formed (h -> 0) is judged by its absolute change.
 inline constexpr double kOverlapFloor = 0.01;
 
-// |dh/dt| dt / max(h, kOverlapFloor R*): how much a contact's overlap changes in one step, relative to
+// max(h, kOverlapFloor R*): the overlap against which a contact's change in one step is judged.
+inline double overlapScale(double overlap, double equivalent_radius);
+// |dh/dt| dt / overlapScale(h, R*): how much a contact's overlap changes in one step, relative to
 // itself. Far above 1 the step jumps over the neck kinetics (its error grows like this ratio).
 inline double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius);
+// overlapChangeRatio(...) > limit, without its division (evaluated on every contact and step).
+inline bool overlapChangeExceeds(double overlap_rate, double dt, double overlap, double equivalent_radius,
+                                 double limit);
 
-// Dimensionless c dt / m of a dashpot c acting on the mass m over a step dt.
-inline double stabilityNumber(double dashpot, double dt, double mass);
+// The integrator works with mobilities 1/m, which add up where masses would need divisions.
+// Dimensionless c dt / m = c dt mobility of a dashpot c acting over a step dt.
+inline double stabilityNumber(double dashpot, double dt, double mobility);
 // Factor 1 / (1 + c dt / m) that turns the explicit dashpot force F - c v into the force of the
 // implicit (backward Euler) kick of the same step: v_new = (v + dt F / m) / (1 + c dt / m).
-inline double implicitFactor(double dashpot, double dt, double mass);
+inline double implicitFactor(double dashpot, double dt, double mobility);
 
-// Share of the pair's effective mass that one contact may use when particles i and j carry
-// zi and zj contacts: meff / max(zi, zj, 1). Bounds the Gershgorin sum of c dt / m over all
+// Mobility of the share of a pair's effective mass that one contact may use when particles i and j
+// carry zi and zj contacts: max(zi, zj, 1) / meff. Bounds the Gershgorin sum of c dt / m over all
 // contacts of a particle, so that a particle with Z contacts stays stable.
-inline double contactMass(double effective_mass, int contacts_i, int contacts_j);
+inline double contactMobility(double pair_mobility, double contacts_i, double contacts_j);
 
-// Effective mass of the sliding mode of a contact whose tangential force acts at the lever arm l
-// from both centres: 1/m = 1/m_i + 1/m_j + l^2/I_i + l^2/I_j (a wall has 1/m_j = l^2/I_j = 0).
-inline double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j, double lever_arm);
+// Moment of inertia of a sphere in units of m r^2, as LIGGGHTS integrates spheres (I = 2/5 m r^2).
+inline constexpr double kSphereInertia = 0.4;
+// A sphere's share of the mobility of a sliding mode whose tangential force acts at the lever arm l
+// from its centre: 1/m + l^2/I = (r^2 + l^2 / kSphereInertia) / (m r^2).
+inline double sphereSlidingMobility(double mass, double radius, double lever_arm);
+// Mobility of the sliding mode of a pair: the sum of both spheres' shares (a wall adds nothing).
+inline double slidingMobility(double mass_i, double radius_i, double mass_j, double radius_j,
+                              double lever_arm);
 
 // Per-contact functions are defined here, inline: they run once or more per contact and step.
 inline double equivalentRadius(double radius1, double radius2) {
@@ -106,23 +117,31 @@ inline double normalDashpot(const Coefficients &c, double neck_radius) {
 inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius) {
   return c.tangentialViscosity * neck_radius * neck_radius * equivalent_radius * equivalent_radius;
 }
+inline double overlapScale(double overlap, double equivalent_radius) {
+  return std::max(overlap, kOverlapFloor * equivalent_radius);
+}
 inline double overlapChangeRatio(double overlap_rate, double dt, double overlap, double equivalent_radius) {
-  return std::fabs(overlap_rate) * dt / std::max(overlap, kOverlapFloor * equivalent_radius);
+  return std::fabs(overlap_rate) * dt / overlapScale(overlap, equivalent_radius);
 }
-inline double stabilityNumber(double dashpot, double dt, double mass) { return dashpot * dt / mass; }
-inline double implicitFactor(double dashpot, double dt, double mass) {
-  return 1.0 / (1.0 + stabilityNumber(dashpot, dt, mass));
+inline bool overlapChangeExceeds(double overlap_rate, double dt, double overlap, double equivalent_radius,
+                                 double limit) {
+  return std::fabs(overlap_rate) * dt > limit * overlapScale(overlap, equivalent_radius);
 }
-inline double contactMass(double effective_mass, int contacts_i, int contacts_j) {
-  return effective_mass / std::max({contacts_i, contacts_j, 1});
+inline double stabilityNumber(double dashpot, double dt, double mobility) { return dashpot * dt * mobility; }
+inline double implicitFactor(double dashpot, double dt, double mobility) {
+  return 1.0 / (1.0 + stabilityNumber(dashpot, dt, mobility));
 }
-inline double slidingMass(double mass_i, double mass_j, double inertia_i, double inertia_j,
-                          double lever_arm) {
-  const double l2 = lever_arm * lever_arm;
-  double inverse = 1.0 / mass_i + l2 / inertia_i;
-  if (mass_j > 0.0)
-    inverse += 1.0 / mass_j + l2 / inertia_j;
-  return 1.0 / inverse;
+inline double contactMobility(double pair_mobility, double contacts_i, double contacts_j) {
+  return pair_mobility * std::max({contacts_i, contacts_j, 1.0});
+}
+inline double sphereSlidingMobility(double mass, double radius, double lever_arm) {
+  const double r2 = radius * radius;
+  return (r2 + lever_arm * lever_arm * (1.0 / kSphereInertia)) / (mass * r2);
+}
+inline double slidingMobility(double mass_i, double radius_i, double mass_j, double radius_j,
+                              double lever_arm) {
+  return sphereSlidingMobility(mass_i, radius_i, lever_arm) +
+         sphereSlidingMobility(mass_j, radius_j, lever_arm);
 }
 
 // The normal dashpot that, with the sintering force of the start of a step, gives an isolated pair the

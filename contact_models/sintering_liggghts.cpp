@@ -168,8 +168,9 @@ void ModelState::connect(const char *caller, bool tangential) {
 }
 
 void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall, double dashpot,
-                           double dt, double mass, double mass_scaling, double neck_ratio) {
-  const double ratio = stabilityNumber(dashpot, dt, mass);
+                           double dt, double mobility, double mass_scaling, double neck_ratio) {
+  const double ratio = stabilityNumber(dashpot, dt, mobility);
+  const double mass = 1.0 / mobility;
   std::ostringstream out;
   out << "sintering: explicit " << which << " dashpot unstable at the contact of "
       << contactName(atom_i, atom_j, wall) << ": c dt / m = " << ratio << " > " << kExplicitStabilityLimit

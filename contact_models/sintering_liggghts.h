@@ -5,6 +5,7 @@
 #ifndef SINTERING_LIGGGHTS_H
 #define SINTERING_LIGGGHTS_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -76,14 +77,16 @@ public:
   explicit ContactCounts(LAMMPS_NS::LAMMPS *lmp) : Pointers(lmp) {}
   void connect();
   void count(); // pair model only: loops over the pair's neighbour list, then communicates
-  int at(int atom) const { return fix_ ? static_cast<int>(fix_->vector_atom[atom]) : 0; }
+  double at(int atom) const { return fix_ ? fix_->vector_atom[atom] : 0.0; }
+  // Contacts sharing the mass of the contact of i with j (a wall contact counts as one more of i's).
+  double sharing(int i, int j, bool wall) const { return wall ? at(i) + 1.0 : std::max({at(i), at(j), 1.0}); }
 
 private:
   LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;
 };
 
-// Calls visit(i, j, delta, r, radsum) for every pair of the pair style's neighbour list whose spheres
-// overlap (delta = x_i - x_j, r = |delta|, radsum = R_i + R_j; j may be a ghost).
+// Calls visit(i, j, delta, rsq, radsum) for every pair of the pair style's neighbour list whose spheres
+// overlap (delta = x_i - x_j, rsq = |delta|^2, radsum = R_i + R_j; j may be a ghost).
 template <typename Visit> void forEachOverlappingPair(LAMMPS_NS::LAMMPS *lmp, Visit visit) {
   const LAMMPS_NS::NeighList *list = lmp->force->pair->list;
   double **x = lmp->atom->x;
@@ -97,7 +100,7 @@ template <typename Visit> void forEachOverlappingPair(LAMMPS_NS::LAMMPS *lmp, Vi
       const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
       const double radsum = radius[i] + radius[j];
       if (rsq < radsum * radsum)
-        visit(i, j, delta, std::sqrt(rsq), radsum);
+        visit(i, j, delta, rsq, radsum);
     }
   }
 }
@@ -110,20 +113,22 @@ public:
   explicit ModelState(LAMMPS_NS::LAMMPS *lmp) : parameters(lmp), contacts(lmp), lmp_(lmp) {}
   void registerSettings(Settings &settings);
   void connect(const char *caller, bool tangential);
-  // Dashpot force gain: 1 for the explicit dashpot, implicitFactor() for the implicit one.
-  double gain(double dashpot, double dt, double mass) const {
-    return implicit ? implicitFactor(dashpot, dt, mass) : 1.0;
+  // Dashpot force gain on the contact's share of mobility (contactMobility): 1 for the explicit
+  // dashpot, implicitFactor() for the implicit one.
+  double gain(double dashpot, double dt, double mobility) const {
+    return implicit ? implicitFactor(dashpot, dt, mobility) : 1.0;
   }
   // True when the explicit dashpot is checked and beyond its stability limit.
-  bool unstable(double dashpot, double dt, double mass) const {
+  bool unstable(double dashpot, double dt, double mobility) const {
     return drives_motion && !implicit && stability_check &&
-           stabilityNumber(dashpot, dt, mass) > kExplicitStabilityLimit;
+           stabilityNumber(dashpot, dt, mobility) > kExplicitStabilityLimit;
   }
   // The contact counts enter only the mass shares of the implicit dashpot and of the stability check.
   bool needsContactCounts() const { return drives_motion && (implicit || stability_check); }
   // True when the overlap would change in one step by more than maxOverlapChange (overlapChangeRatio).
-  bool jumps(double ratio) const {
-    return drives_motion && max_overlap_change > 0.0 && ratio > max_overlap_change;
+  bool jumps(double overlap_rate, double dt, double overlap, double equivalent_radius) const {
+    return drives_motion && max_overlap_change > 0.0 &&
+           overlapChangeExceeds(overlap_rate, dt, overlap, equivalent_radius, max_overlap_change);
   }
 
   Parameters parameters;
@@ -150,10 +155,11 @@ inline ContactGeometry contactGeometry(const Coefficients &c, bool wall, double 
   return {rstar, neckRadius(c, rstar, overlap)};
 }
 
-// Stops the run when the explicit dashpot of a contact is beyond c dt / m = 2, with the values and
-// the smallest stable mass scaling and largest time step.
+// Stops the run when the explicit dashpot of a contact (on the contact's share of mobility) is beyond
+// c dt / m = 2, with the values and the smallest stable mass scaling and largest time step.
 void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall,
-                           double dashpot, double dt, double mass, double mass_scaling, double neck_ratio);
+                           double dashpot, double dt, double mobility, double mass_scaling,
+                           double neck_ratio);
 
 // Stops the run when a contact's overlap would change in one step by more than `limit` times
 // max(h, kOverlapFloor R*), with the largest time step that would not.

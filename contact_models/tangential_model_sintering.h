@@ -1,6 +1,7 @@
 // LIGGGHTS tangential model `sintering`: Eq. (2b) of Wang & Chen (2012) through sintering_law.h,
 // with the torque -(1/2) r_ij x F_ij of Sect. 2.1 (lever arm d/2 for both spheres; for a wall the
-// contact lies on the wall plane, at the distance r from the centre).
+// contact lies on the wall plane, at the distance r from the centre). It runs after `model sintering`
+// (the only combination registered, register_sintering.cpp), which computes the contact's dashpot.
 #ifndef TANGENTIAL_MODEL_SINTERING_H
 #define TANGENTIAL_MODEL_SINTERING_H
 
@@ -29,38 +30,36 @@ public:
     using namespace sintering;
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
-    const Coefficients &c = state_.parameters.at(sidata.itype, sidata.jtype);
-    const liggghts::ContactGeometry g =
-        liggghts::contactGeometry(c, sidata.is_wall, sidata.radi, sidata.radj, sidata.deltan);
-    const double dashpot = tangentialDashpot(c, g.equivalent_radius, g.neck_radius);
+    const double dashpot = sidata.gammat; // eta c_t of Eq. (2b), set by the normal model
     if (dashpot == 0.0)
       return;
 
-    // du/dt of Eq. (2b): relative velocity of the two surfaces at the contact point, tangential part.
-    const double lever = sidata.is_wall ? sidata.r : 0.5 * sidata.r;
-    const double *en = sidata.en;
-    double vrel[3], spin[3];
-    for (int k = 0; k < 3; ++k) {
-      vrel[k] = sidata.v_i[k] - sidata.v_j[k];
-      spin[k] = sidata.omega_i[k] + (sidata.is_wall ? 0.0 : sidata.omega_j[k]);
-    }
-    const double vn = vrel[0] * en[0] + vrel[1] * en[1] + vrel[2] * en[2];
-    const double spin_cross_en[3] = {spin[1] * en[2] - spin[2] * en[1], spin[2] * en[0] - spin[0] * en[2],
-                                     spin[0] * en[1] - spin[1] * en[0]};
-    double slip[3];
-    for (int k = 0; k < 3; ++k)
-      slip[k] = vrel[k] - vn * en[k] - lever * spin_cross_en[k];
+    // du/dt of Eq. (2b): relative velocity of the two surfaces at the contact point, tangential part
+    // (sidata.vn is its normal part, from LIGGGHTS' surface model).
+    const bool wall = sidata.is_wall;
+    const double lever = wall ? sidata.r : 0.5 * sidata.r;
+    const double *en = sidata.en, *vi = sidata.v_i, *vj = sidata.v_j, *wi = sidata.omega_i,
+                 *wj = sidata.omega_j;
+    // Named scalars rather than small arrays: GCC would store such arrays and reload them as pairs,
+    // a store-forwarding stall that costs a quarter of this model's time.
+    const double spin_x = wall ? wi[0] : wi[0] + wj[0];
+    const double spin_y = wall ? wi[1] : wi[1] + wj[1];
+    const double spin_z = wall ? wi[2] : wi[2] + wj[2];
+    const double vn = sidata.vn;
+    const double slip[3] = {vi[0] - vj[0] - vn * en[0] - lever * (spin_y * en[2] - spin_z * en[1]),
+                            vi[1] - vj[1] - vn * en[1] - lever * (spin_z * en[0] - spin_x * en[2]),
+                            vi[2] - vj[2] - vn * en[2] - lever * (spin_x * en[1] - spin_y * en[0])};
 
     const double dt = update->dt;
-    const double mass = slidingShare(sidata, lever);
-    if (state_.unstable(dashpot, dt, mass))
-      liggghts::reportUnstableDashpot(
-          lmp, "tangential", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
-          dashpot, dt, mass, state_.parameters.massScaling(), g.neck_radius / g.equivalent_radius);
-    const double gain = dashpot * state_.gain(dashpot, dt, mass);
+    const double sliding = wall ? sphereSlidingMobility(sidata.mi, sidata.radi, lever)
+                                : slidingMobility(sidata.mi, sidata.radi, sidata.mj, sidata.radj, lever);
+    const double mobility = sliding * state_.contacts.sharing(sidata.i, sidata.j, wall);
+    if (state_.unstable(dashpot, dt, mobility))
+      reportUnstable(sidata, dashpot, dt, mobility);
+    const double gain = dashpot * state_.gain(dashpot, dt, mobility);
 
     // Eq. (2b) and the torque (-lever en) x F, the same on both spheres (Sect. 2.1).
-    const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
+    const double scale = wall ? sidata.area_ratio : 1.0;
     double force[3];
     for (int k = 0; k < 3; ++k)
       force[k] = -gain * slip[k];
@@ -76,17 +75,13 @@ public:
   }
 
 private:
-  // Share of the sliding-mode mass this contact may use (sintering_law.h slidingMass, contactMass).
-  double slidingShare(const SurfacesIntersectData &sidata, double lever) const {
-    using namespace sintering;
-    constexpr double kSphereInertia = 0.4; // I = 2/5 m r^2, as LIGGGHTS integrates spheres
-    const double inertia_i = kSphereInertia * sidata.mi * sidata.radi * sidata.radi;
-    if (sidata.is_wall)
-      return contactMass(slidingMass(sidata.mi, 0.0, inertia_i, 0.0, lever), state_.contacts.at(sidata.i) + 1,
-                         1);
-    const double inertia_j = kSphereInertia * sidata.mj * sidata.radj * sidata.radj;
-    return contactMass(slidingMass(sidata.mi, sidata.mj, inertia_i, inertia_j, lever),
-                       state_.contacts.at(sidata.i), state_.contacts.at(sidata.j));
+  void reportUnstable(const SurfacesIntersectData &sidata, double dashpot, double dt, double mobility) {
+    const sintering::liggghts::ContactGeometry g =
+        sintering::liggghts::contactGeometry(state_.parameters.at(sidata.itype, sidata.jtype), sidata.is_wall,
+                                             sidata.radi, sidata.radj, sidata.deltan);
+    sintering::liggghts::reportUnstableDashpot(
+        lmp, "tangential", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
+        dashpot, dt, mobility, state_.parameters.massScaling(), g.neck_radius / g.equivalent_radius);
   }
 
   sintering::liggghts::ModelState state_;

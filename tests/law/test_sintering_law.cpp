@@ -83,24 +83,38 @@ TEST(Integrator, ImplicitKickReachesQuasiStaticVelocity) {
   // One backward-Euler kick v_new = v + dt/m (F - c v_new) with F_eff = (F - c v) * implicitFactor.
   const double force = 2.0, dashpot = 5.0, mass = 3.0, dt = 0.7, v = 0.25;
   const double v_new = (v + dt * force / mass) / (1.0 + dashpot * dt / mass);
-  const double f_eff = (force - dashpot * v) * implicitFactor(dashpot, dt, mass);
+  const double f_eff = (force - dashpot * v) * implicitFactor(dashpot, dt, 1.0 / mass);
   EXPECT_NEAR(v + dt * f_eff / mass, v_new, 1e-15);
   // Stiff dashpot: one kick gives the quasi-static F/c, up to the remembered m v / (c dt).
   const double stiff = 1e12;
-  const double v_stiff = v + dt * (force - stiff * v) * implicitFactor(stiff, dt, mass) / mass;
+  const double v_stiff = v + dt * (force - stiff * v) * implicitFactor(stiff, dt, 1.0 / mass) / mass;
   EXPECT_NEAR(v_stiff, force / stiff, 1.001 * mass * v / (stiff * dt));
-  EXPECT_DOUBLE_EQ(stabilityNumber(dashpot, dt, mass), dashpot * dt / mass);
+  EXPECT_NEAR(stabilityNumber(dashpot, dt, 1.0 / mass), dashpot * dt / mass, 1e-15);
 }
 
 TEST(Integrator, ContactMassShareBoundsGershgorinSum) {
-  EXPECT_DOUBLE_EQ(contactMass(6.0, 1, 1), 6.0);
-  EXPECT_DOUBLE_EQ(contactMass(6.0, 3, 2), 2.0);
-  EXPECT_DOUBLE_EQ(contactMass(6.0, 0, 0), 6.0);
+  // The share of meff = 6 is meff / max(zi, zj, 1): mobility 1/6, 1/2 and 1/6 (no contacts counted).
+  EXPECT_DOUBLE_EQ(contactMobility(1.0 / 6.0, 1, 1), 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(contactMobility(1.0 / 6.0, 3, 2), 0.5);
+  EXPECT_DOUBLE_EQ(contactMobility(1.0 / 6.0, 0, 0), 1.0 / 6.0);
   // Equal spheres, sliding mode: 1/m = 2/m + 2 (d/2)^2 / (2/5 m R^2) = 7/m for d = 2R (physics notes).
   const double m = 2.0, r = 0.5;
-  EXPECT_NEAR(slidingMass(m, m, 0.4 * m * r * r, 0.4 * m * r * r, r), m / 7.0, 1e-15);
+  EXPECT_NEAR(slidingMobility(m, r, m, r, r), 7.0 / m, 1e-14);
   // Wall: 1/m + r^2 / I = 1/m + 5/(2m) = 3.5/m.
-  EXPECT_NEAR(slidingMass(m, 0.0, 0.4 * m * r * r, 0.0, r), m / 3.5, 1e-15);
+  EXPECT_NEAR(sphereSlidingMobility(m, r, r), 3.5 / m, 1e-14);
+  // Unequal spheres at lever l: 1/m1 + 1/m2 + l^2 / (0.4 m1 r1^2) + l^2 / (0.4 m2 r2^2).
+  const double m1 = 1.5, r1 = 0.7, m2 = 0.2, r2 = 0.3, l = 0.45;
+  const double expected = 1 / m1 + 1 / m2 + l * l / (0.4 * m1 * r1 * r1) + l * l / (0.4 * m2 * r2 * r2);
+  EXPECT_NEAR(slidingMobility(m1, r1, m2, r2, l), expected, 1e-14 * expected);
+}
+
+TEST(Integrator, OverlapChangeCheckMatchesItsRatio) {
+  // |dh/dt| dt / max(h, 0.01 R*): 2e-9 * 10 / max(1e-8, 0.01 * 2e-5) = 2e-8 / 2e-7 = 0.1.
+  EXPECT_NEAR(overlapChangeRatio(-2e-9, 10.0, 1e-8, 2e-5), 0.1, 1e-15);
+  EXPECT_NEAR(overlapChangeRatio(2e-9, 10.0, 4e-7, 2e-5), 0.05, 1e-15);
+  EXPECT_TRUE(overlapChangeExceeds(-2e-9, 10.0, 1e-8, 2e-5, 0.09));
+  EXPECT_FALSE(overlapChangeExceeds(-2e-9, 10.0, 1e-8, 2e-5, 0.11));
+  EXPECT_FALSE(overlapChangeExceeds(2e-9, 10.0, 4e-7, 2e-5, 0.051));
 }
 
 TEST(CoefficientTable, RecomputesOnlyWhenTemperatureChanges) {

@@ -1,8 +1,10 @@
 // compare_dumps A B [--rtol R] [--atol A --columns x,y,z]: compares two LIGGGHTS text dumps of one
-// frame (same columns, rows sorted by id) value by value: |a - b| <= R * max(|a|, |b|, 1e-6 * max |column|),
-// the last term keeping values that cross zero comparable; with --atol, |a - b| <= A on the listed columns.
-// Also checks that the total momentum of A is zero to 1e-10 of the sum of |m v| (Newton's third law: the
-// sintering forces are pairwise opposite) when A has columns mass, vx, vy, vz and --momentum is given.
+// frame (same columns, rows sorted by id) value by value: |a - b| <= R * max(|a|, |b|, 1e-3 * max |column|),
+// the last term keeping values near zero comparable (a spin component a thousand times below the largest
+// is a sum of cancelling torques, whose round-off depends on the summation order of each rank); with --atol,
+// |a - b| <= A on the listed columns. Also checks that the total momentum of A is zero to 1e-10 of the sum of
+// |m v| (Newton's third law: the sintering forces are pairwise opposite) when A has columns mass, vx, vy, vz
+// and --momentum is given.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -125,6 +127,7 @@ int main(int argc, char **argv) {
               << "\n";
     return (dp < 1e-9 && dl < 1e-9) ? 0 : 1;
   }
+  constexpr double kNearZero = 1e-3;
   double worst = 0.0;
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     if (!only.empty() && only.find("," + a.columns[c] + ",") == std::string::npos)
@@ -134,7 +137,7 @@ int main(int argc, char **argv) {
       scale = std::max(scale, std::fabs(row[c]));
     for (std::size_t r = 0; r < a.rows.size(); ++r) {
       const double x = a.rows[r][c], y = b.rows[r][c];
-      const double reference = std::max({std::fabs(x), std::fabs(y), 1e-6 * scale});
+      const double reference = std::max({std::fabs(x), std::fabs(y), kNearZero * scale});
       const double error = atol >= 0 ? std::fabs(x - y) : reference > 0 ? std::fabs(x - y) / reference : 0.0;
       const double tolerance = atol >= 0 ? atol : rtol;
       worst = std::max(worst, error);

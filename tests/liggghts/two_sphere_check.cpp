@@ -164,9 +164,7 @@ int main(int argc, char **argv) {
                       [&](double h) {
                         const double a = neckRadius(c, rstar, h);
                         const double lever = 0.5 * (r1 + r2 - h);
-                        const double m_t =
-                            slidingMass(mass1, mass2, 0.4 * mass1 * r1 * r1, 0.4 * mass2 * r2 * r2, lever);
-                        return tangentialDashpot(c, rstar, a) / m_t;
+                        return tangentialDashpot(c, rstar, a) * slidingMobility(mass1, r1, mass2, r2, lever);
                       })
                ? 0
                : 1;
