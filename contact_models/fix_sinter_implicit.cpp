@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_wall_gran.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
@@ -21,8 +22,6 @@ using namespace LAMMPS_NS;
 
 namespace sintering {
 namespace liggghts {
-
-namespace {}
 
 FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), parameters_(lmp) {
@@ -78,7 +77,7 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
   comm_reverse = kDofsPerParticle;
 }
 
-int FixSinterImplicit::setmask() { return FixConst::INITIAL_INTEGRATE; }
+int FixSinterImplicit::setmask() { return FixConst::INITIAL_INTEGRATE | FixConst::PRE_FORCE; }
 
 void FixSinterImplicit::init() {
   auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
@@ -87,6 +86,14 @@ void FixSinterImplicit::init() {
   tangential_ = pair->contact_match("tangential", "sintering");
   if (!comm->ghost_velocity)
     error->fix_error(FLERR, this, "needs ghost velocities: add 'communicate single vel yes'");
+  for (int k = 0; k < modify->nfix; ++k) {
+    auto *wall = dynamic_cast<FixWallGran *>(modify->fix[k]);
+    if (wall && !wall->contact_match("normal", "sintering"))
+      error->fix_error(FLERR, this,
+                       (std::string("solves the sintering law only; fix ") + modify->fix[k]->id + " (" +
+                        modify->fix[k]->style + ") must use model sintering")
+                           .c_str());
+  }
   for (int k = 0; k < modify->nfix; ++k)
     if (modify->fix[k] != this && modify->fix[k]->time_integrate)
       error->fix_error(FLERR, this,
@@ -94,6 +101,39 @@ void FixSinterImplicit::init() {
                         modify->fix[k]->style + ")")
                            .c_str());
   parameters_.connect("fix sinter/implicit", tangential_);
+}
+
+void FixSinterImplicit::addWallContact(const WallContact &contact) {
+  const double *v = contact.wall_velocity;
+  if (v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0) {
+    std::ostringstream out;
+    out << "fix sinter/implicit: the wall touching atom " << atom->tag[contact.i] << " moves (velocity "
+        << v[0] << " " << v[1] << " " << v[2]
+        << " m/s); the implicit solve takes walls at rest: stop the wall, or integrate with fix nve/sphere";
+    error->one(FLERR, out.str().c_str());
+  }
+  wall_contacts_.push_back(contact);
+}
+
+void FixSinterImplicit::addContact(int i, int j, int type_j, const double *normal, double lever,
+                                   double overlap, double radius_j, bool tangential, double share) {
+  const Coefficients &c = parameters_.at(atom->type[i], type_j);
+  const ContactGeometry g = contactGeometry(c, j < 0, atom->radius[i], radius_j, overlap);
+  DashpotContact contact{};
+  contact.i = i;
+  contact.j = j;
+  for (int k = 0; k < 3; ++k)
+    contact.normal[k] = normal[k];
+  contact.lever = lever;
+  contact.normalDashpot =
+      share * (neck_averaging_ ? stepAveragedNormalDashpot(c, g.equivalent_radius, overlap, update->dt)
+                               : normalDashpot(c, g.neck_radius));
+  contact.tangentialDashpot =
+      tangential ? share * tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
+  contact.attraction = share * sinteringForce(c, g.equivalent_radius, g.neck_radius);
+  contacts_.push_back(contact);
+  geometry_.push_back(g);
+  overlap_.push_back(overlap);
 }
 
 void FixSinterImplicit::gatherContacts() {
@@ -104,23 +144,11 @@ void FixSinterImplicit::gatherContacts() {
   const int *type = atom->type;
   forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double rsq, double radsum) {
     const double r = std::sqrt(rsq);
-    const Coefficients &c = parameters_.at(type[i], type[j]);
-    const ContactGeometry g = contactGeometry(c, false, radius[i], radius[j], radsum - r);
-    DashpotContact contact{};
-    contact.i = i;
-    contact.j = j;
-    for (int k = 0; k < 3; ++k)
-      contact.normal[k] = delta[k] / r;
-    contact.lever = 0.5 * r;
-    contact.normalDashpot = neck_averaging_
-                                ? stepAveragedNormalDashpot(c, g.equivalent_radius, radsum - r, update->dt)
-                                : normalDashpot(c, g.neck_radius);
-    contact.tangentialDashpot = tangential_ ? tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
-    contact.attraction = sinteringForce(c, g.equivalent_radius, g.neck_radius);
-    contacts_.push_back(contact);
-    geometry_.push_back(g);
-    overlap_.push_back(radsum - r);
+    const double normal[3] = {delta[0] / r, delta[1] / r, delta[2] / r};
+    addContact(i, j, type[j], normal, 0.5 * r, radsum - r, radius[j], tangential_, 1.0);
   });
+  for (const WallContact &w : wall_contacts_)
+    addContact(w.i, -1, w.wall_type, w.normal, w.lever, w.overlap, 0.0, w.tangential, w.area_ratio);
 }
 
 void FixSinterImplicit::foldGhosts(double *vector) {
@@ -197,13 +225,16 @@ void FixSinterImplicit::checkOverlapChanges(double dt) {
     return;
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const DashpotContact &c = contacts_[k];
-    const double *vi = &velocity_[kDofsPerParticle * c.i], *vj = &velocity_[kDofsPerParticle * c.j];
+    static constexpr double kAtRest[3] = {0.0, 0.0, 0.0};
+    const bool wall = c.j < 0;
+    const double *vi = &velocity_[kDofsPerParticle * c.i];
+    const double *vj = wall ? kAtRest : &velocity_[kDofsPerParticle * c.j];
     double vn = 0.0;
     for (int d = 0; d < 3; ++d)
       vn += (vi[d] - vj[d]) * c.normal[d];
     const double ratio = overlapChangeRatio(vn, dt, overlap_[k], geometry_[k].equivalent_radius);
     if (ratio > max_overlap_change_)
-      reportOverlapJump(lmp, "fix sinter/implicit", atom->tag[c.i], atom->tag[c.j], false, ratio,
+      reportOverlapJump(lmp, "fix sinter/implicit", atom->tag[c.i], wall ? 0 : atom->tag[c.j], wall, ratio,
                         max_overlap_change_, overlap_[k], geometry_[k].equivalent_radius, dt);
   }
 }

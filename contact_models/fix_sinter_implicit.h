@@ -13,6 +13,8 @@
 // without neck averaging and to 0 (no check) with it. A step that would move a particle by more than
 // D R (default 0.05) stops the run too: near-degenerate no-slip constraints (eta > 0 in loose
 // packings) give massless velocities like 1/sigma of the constraints, bounded only by the mass term.
+// Walls (fix wall/gran model sintering, at rest) enter the solve as contacts with a body at rest:
+// the wall models hand the fix their contacts of each force pass (WallContactSink).
 // Global vector for thermo output: [1] CG iterations of the last step, [2] force evaluations so far
 // (products with C, plus the pair style's own evaluation each step), [3] last relative residual,
 // [4] simulated time since the fix was defined, [5] time step.
@@ -28,11 +30,14 @@
 namespace sintering {
 namespace liggghts {
 
-class FixSinterImplicit : public LAMMPS_NS::Fix {
+class FixSinterImplicit : public LAMMPS_NS::Fix, public WallContactSink {
 public:
   FixSinterImplicit(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
   int setmask() override;
   void init() override;
+  void setup_pre_force(int) override { wall_contacts_.clear(); }
+  void pre_force(int) override { wall_contacts_.clear(); }
+  void addWallContact(const WallContact &contact) override;
   void initial_integrate(int) override;
   double compute_vector(int index) override;
   int pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc) override;
@@ -42,6 +47,10 @@ public:
 
 private:
   void gatherContacts();
+  // Appends the contact of i with j (j < 0: a wall at rest) to the solve, its dashpots and sintering
+  // force times `share`.
+  void addContact(int i, int j, int type_j, const double *normal, double lever, double overlap,
+                  double radius_j, bool tangential, double share);
   void foldGhosts(double *vector);
   void checkOverlapChanges(double dt);
   void checkDisplacements(double dt);
@@ -52,7 +61,8 @@ private:
   std::vector<DashpotContact> contacts_;
   std::vector<ContactGeometry> geometry_; // R* and neck of each contact, and below its overlap
   std::vector<double> overlap_;
-  double max_overlap_change_ = -1.0; // negative: the default of the neck-averaging choice
+  std::vector<WallContact> wall_contacts_; // of the last force pass, at the positions of this step
+  double max_overlap_change_ = -1.0;       // negative: the default of the neck-averaging choice
   bool neck_averaging_ = true;
   double max_displacement_ = 0.05;
   std::vector<double> velocity_;

@@ -22,7 +22,10 @@ public:
 
   void registerSettings(Settings &settings) { state_.registerSettings(settings); }
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
-  void connectToProperties(PropertyRegistry &) { state_.connect("model sintering", tangentialIsSintering()); }
+  void connectToProperties(PropertyRegistry &) {
+    tangential_ = tangentialIsSintering();
+    state_.connect("model sintering", tangential_);
+  }
   double stressStrainExponent() { return 1.0; }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {
@@ -66,6 +69,16 @@ public:
                                   overlapChangeRatio(overlap_rate, dt, sidata.deltan, g.equivalent_radius),
                                   state_.max_overlap_change, sidata.deltan, g.equivalent_radius, dt);
 
+    if (wall_ && state_.wall_sink)
+      state_.wall_sink->addWallContact({sidata.i,
+                                        sidata.jtype,
+                                        {sidata.en[0], sidata.en[1], sidata.en[2]},
+                                        sidata.r,
+                                        sidata.deltan,
+                                        sidata.area_ratio,
+                                        {sidata.v_j[0], sidata.v_j[1], sidata.v_j[2]},
+                                        tangential_});
+
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
     for (int k = 0; k < 3; ++k) {
       i_forces.delta_F[k] += scale * fn * sidata.en[k];
@@ -86,6 +99,7 @@ private:
   sintering::liggghts::ModelState state_;
   IContactHistorySetup *owner_;
   bool wall_;
+  bool tangential_ = false;
 };
 
 } // namespace ContactModels

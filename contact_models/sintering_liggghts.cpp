@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "force.h"
@@ -164,7 +165,9 @@ void ModelState::registerSettings(Settings &settings) {
 void ModelState::connect(const char *caller, bool tangential) {
   parameters.connect(caller, tangential);
   contacts.connect();
-  drives_motion = lmp_->modify->find_fix_style("sinter/implicit", 0) == nullptr;
+  Fix *implicit = lmp_->modify->find_fix_style("sinter/implicit", 0);
+  drives_motion = implicit == nullptr;
+  wall_sink = dynamic_cast<WallContactSink *>(implicit);
 }
 
 void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall, double dashpot,

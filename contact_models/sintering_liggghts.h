@@ -105,6 +105,27 @@ template <typename Visit> void forEachOverlappingPair(LAMMPS_NS::LAMMPS *lmp, Vi
   }
 }
 
+// A sphere's contact with a wall in one force pass, as fix wall/gran hands it to the normal model.
+struct WallContact {
+  int i;                   // local atom
+  int wall_type;           // atom type of the wall: its property values
+  double normal[3];        // unit vector from the wall to the centre
+  double lever;            // distance from the centre to the contact point on the wall
+  double overlap;          // h
+  double area_ratio;       // share of the contact (a mesh contact may be split over triangles)
+  double wall_velocity[3]; // of the wall at the contact point
+  bool tangential;         // the wall uses `tangential sintering`
+};
+
+// Receives the wall contacts of every force pass: fix sinter/implicit puts them into its solve.
+class WallContactSink {
+public:
+  virtual void addWallContact(const WallContact &contact) = 0;
+
+protected:
+  ~WallContactSink() = default;
+};
+
 // What both sintering models hold: parameters, contact counts and the integrator settings
 //   implicitDashpot on|off (default on), stabilityCheck on|off (default on),
 //   maxOverlapChange X (default 1; 0 switches the check off).
@@ -139,6 +160,8 @@ public:
   // False under fix sinter/implicit, which moves the particles itself (and checks its own steps):
   // the forces of the model then do not drive the motion and are not checked.
   bool drives_motion = true;
+  // fix sinter/implicit, when defined: the wall models hand it their contacts.
+  WallContactSink *wall_sink = nullptr;
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;

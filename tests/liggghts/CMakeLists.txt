@@ -55,6 +55,20 @@ foreach(wall primitive mesh)
     set_tests_properties(sphere_wall.${wall}_dashpot_${dashpot} PROPERTIES LABELS liggghts)
   endforeach()
 endforeach()
+# Walls in fix sinter/implicit: massless (beta = 1, neck averaging: exact at any dt), and with eta > 0 and
+# plain backward Euler; a moving wall and a wall of another model are refused.
+foreach(wall primitive mesh)
+  add_test(NAME sphere_wall.${wall}_quasistatic
+           COMMAND ${RUN} ${CMAKE_CURRENT_SOURCE_DIR}/in.sphere_wall $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check>
+                   ${CASES} ${WORK}/wall_${wall}_quasistatic wall ${wall} integrator sinter/implicit radius1 22e-6
+                   temperature 1323.15 beta 1 dt 10 h0 0.01 tend 3e5)
+  set_tests_properties(sphere_wall.${wall}_quasistatic PROPERTIES LABELS liggghts)
+endforeach()
+add_test(NAME sphere_wall.primitive_quasistatic_no_averaging
+         COMMAND ${RUN} ${CMAKE_CURRENT_SOURCE_DIR}/in.sphere_wall $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check>
+                 ${CASES} ${WORK}/wall_quasistatic_no_averaging wall primitive "integrator" "sinter/implicit neckAveraging no"
+                 radius1 30e-6 temperature 1223.15 beta 1 dt 20 eta 0.4 h0 0.02 tend 1e6)
+set_tests_properties(sphere_wall.primitive_quasistatic_no_averaging PROPERTIES LABELS liggghts)
 two_sphere_test(explicit_equal_950C radius1 30e-6 radius2 30e-6 temperature 1223.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 4e5 integrator explicit)
 two_sphere_test(explicit_unequal_1050C radius1 20e-6 radius2 35e-6 temperature 1323.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 2e5 integrator explicit)
 
@@ -72,6 +86,15 @@ function(refusal_test name pattern)
   set_tests_properties(refuse.${name} PROPERTIES LABELS liggghts)
 endfunction()
 
+set(SPHERE_WALL -in ${CMAKE_CURRENT_SOURCE_DIR}/in.sphere_wall -log none -echo none -var cases ${CASES}
+    -var here ${CMAKE_CURRENT_SOURCE_DIR} -var integrator sinter/implicit -var tend 100)
+add_test(NAME refuse.implicit_moving_wall COMMAND ${EXPECT} ${WORK}/refuse_implicit_moving_wall
+         "the wall touching atom 1 moves \\(velocity 1e-09 0 0 m/s\\); the implicit solve takes walls at rest"
+         $<TARGET_FILE:liggghts-sinter> ${SPHERE_WALL} -var wall moving)
+add_test(NAME refuse.implicit_hertz_wall COMMAND ${EXPECT} ${WORK}/refuse_implicit_hertz_wall
+         "solves the sintering law only. fix wall \\(wall/gran\\) must use model sintering"
+         $<TARGET_FILE:liggghts-sinter> ${SPHERE_WALL} -var wall hertz)
+set_tests_properties(refuse.implicit_moving_wall refuse.implicit_hertz_wall PROPERTIES LABELS liggghts)
 refusal_test(explicit_below_limit "explicit normal dashpot unstable at the contact of atom 1 with atom 2: c dt / m = [0-9.e+]+ > 2 .*Stable here: massScaling >= [0-9.e+]+ .* or timestep <= [0-9.e+-]+ s"
              -var integrator explicit -var beta 1e14 -var dt 1 -var tend 1000)
 refusal_test(explicit_sliding "explicit tangential dashpot unstable .*massScaling = 1e\\+15"
@@ -115,6 +138,8 @@ endfunction()
 lattice_test(mpi_implicit mpi)
 lattice_test(mpi_explicit mpi -var integrator explicit -var beta 1e18)
 lattice_test(quasistatic_ranks solver -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10)
+lattice_test(quasistatic_wall_ranks walls -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10
+             -var extra ${CMAKE_CURRENT_SOURCE_DIR}/lattice_wall.in)
 lattice_test(quasistatic_massless_tangential_off solver -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 40)
 lattice_test(quasistatic_rigid_motion rigid -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 20
              -var drift 1e-8 -var spin 2e-5)

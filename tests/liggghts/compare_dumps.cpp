@@ -1,10 +1,11 @@
 // compare_dumps A B [--rtol R] [--atol A --columns x,y,z]: compares two LIGGGHTS text dumps of one
-// frame (same columns, rows sorted by id) value by value: |a - b| <= R * max(|a|, |b|, 1e-3 * max |column|),
-// the last term keeping values near zero comparable (a spin component a thousand times below the largest
-// is a sum of cancelling torques, whose round-off depends on the summation order of each rank); with --atol,
-// |a - b| <= A on the listed columns. Also checks that the total momentum of A is zero to 1e-10 of the sum of
-// |m v| (Newton's third law: the sintering forces are pairwise opposite) when A has columns mass, vx, vy, vz
-// and --momentum is given.
+// frame (same columns, rows sorted by id) value by value: |a - b| <= R * max(|a|, |b|, 1e-3 * scale), the
+// scale being the largest magnitude of the column and of the other components of its vector (x y z, vx vy
+// vz, omegax omegay omegaz): a component a thousand times below the largest is a sum of cancelling terms,
+// whose round-off (and solver error) depends on the summation order of each rank and is that of the vector;
+// with --atol, |a - b| <= A on the listed columns. Also checks that the total momentum of A is zero to 1e-10
+// of the sum of |m v| (Newton's third law: the sintering forces are pairwise opposite) when A has columns
+// mass, vx, vy, vz and --momentum is given.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -92,6 +93,20 @@ double distance(const double *a, const double *b) {
 
 } // namespace
 
+// Largest |value| in column c and in the columns of the same vector (names equal but for a last x, y, z).
+double vectorScale(const Dump &dump, std::size_t c) {
+  auto stem = [](const std::string &name) {
+    const char last = name.empty() ? ' ' : name.back();
+    return (last == 'x' || last == 'y' || last == 'z') ? name.substr(0, name.size() - 1) : name;
+  };
+  double scale = 0.0;
+  for (std::size_t k = 0; k < dump.columns.size(); ++k)
+    if (stem(dump.columns[k]) == stem(dump.columns[c]))
+      for (const auto &row : dump.rows)
+        scale = std::max(scale, std::fabs(row[k]));
+  return scale;
+}
+
 int main(int argc, char **argv) {
   if (argc < 3) {
     std::cerr
@@ -132,9 +147,7 @@ int main(int argc, char **argv) {
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     if (!only.empty() && only.find("," + a.columns[c] + ",") == std::string::npos)
       continue;
-    double scale = 0.0;
-    for (const auto &row : a.rows)
-      scale = std::max(scale, std::fabs(row[c]));
+    const double scale = vectorScale(a, c);
     for (std::size_t r = 0; r < a.rows.size(); ++r) {
       const double x = a.rows[r][c], y = b.rows[r][c];
       const double reference = std::max({std::fabs(x), std::fabs(y), kNearZero * scale});

@@ -4,6 +4,8 @@
 # solver:  fix sinter/implicit on 1, 2 and 4 ranks and as plugin: positions to 1e-10, velocities to
 #          1e-5 (the conjugate-gradient tolerance 1e-8 times the iterations' round-off growth), and
 #          momentum conserved;
+# walls:   as solver, with a wall under the lattice (lattice_wall.in): the wall's contacts enter the solve
+#          on every rank alike, and the total momentum is not zero (the wall pulls on the bottom layer);
 # rigid:   a drifting and rotating compact keeps its momentum and angular momentum (1 and 2 ranks);
 # plugin:  the stock liggghts with the preloaded plugin, on 1 and 2 ranks, gives that state too;
 # restart: 50 steps, write_restart, read_restart, 50 steps give the state of 100 straight steps:
@@ -32,7 +34,7 @@ case $mode in
     "$compare" serial.dump two_ranks.dump --rtol 1e-10 --momentum
     "$compare" serial.dump four_ranks.dump --rtol 1e-10
     ;;
-  solver)
+  solver | walls)
     run two_ranks.dump 2 "$exe"
     run four_ranks.dump 4 "$exe"
     LD_PRELOAD=$plugin run plugin_serial.dump 1 /usr/bin/liggghts
@@ -40,7 +42,12 @@ case $mode in
       "$compare" serial.dump "$other" --rtol 1e-10 --columns x,y,z
       "$compare" serial.dump "$other" --rtol 1e-5 --columns vx,vy,vz,omegax,omegay,omegaz
     done
-    "$compare" serial.dump serial.dump --momentum
+    if [[ $mode == solver ]]; then
+      "$compare" serial.dump serial.dump --momentum
+    elif "$compare" serial.dump serial.dump --momentum; then
+      echo "the wall did not act: total momentum is zero"
+      exit 1
+    fi
     ;;
   rigid)
     run start.dump 1 "$exe" -var nsteps 0
