@@ -3,8 +3,13 @@
 #include "parse_number.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <exception>
+#include <future>
+#include <string>
 #include <thread>
 
 namespace sinter {
@@ -171,91 +176,268 @@ std::int64_t read_integer_line(LineReader &lines, std::string_view item) {
   return value;
 }
 
-// Reads the n atom lines, block by block as the line buffer holds them, each block parsed on `threads`
-// threads (rows of different lines are independent).
-void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &frame, unsigned threads) {
-  // Storage grows with the lines actually read, so a bogus atom count cannot exhaust memory.
-  std::vector<int> image[3];
+// The classes of characters for splitting atom lines into fields: fields are separated by blanks; a
+// line ends at '\n' (after which the reader guarantees nothing) or at a '\r' right before it.
+enum CharClass : unsigned char { kToken, kBlank, kNewline, kReturn };
+constexpr std::array<unsigned char, 256> kCharClass = [] {
+  std::array<unsigned char, 256> classes{};
+  classes[' '] = classes['\t'] = kBlank;
+  classes['\n'] = kNewline;
+  classes['\r'] = kReturn;
+  return classes;
+}();
+unsigned char char_class(char c) { return kCharClass[static_cast<unsigned char>(c)]; }
+
+bool at_line_end(const char *p) { return *p == '\n' || (*p == '\r' && p[1] == '\n'); }
+bool at_field_end(const char *p) { return char_class(*p) == kBlank || at_line_end(p); }
+const char *skip_blanks(const char *p) {
+  while (char_class(*p) == kBlank)
+    ++p;
+  return p;
+}
+// The end of the field that starts at `p`, in text readable up to `limit`: 8 bytes at a time while none
+// of them is a blank or a control character (below '!'), then byte by byte.
+const char *field_end(const char *p, const char *limit) {
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the first byte of a word is its lowest");
+  constexpr std::uint64_t kOnes = 0x0101010101010101, kHigh = 0x8080808080808080;
+  for (; limit - p >= 8; p += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, p, 8);
+    // The lowest flagged byte is the first one below '!' (a borrow only flags bytes above it).
+    if (const std::uint64_t low = (word - kOnes * '!') & ~word & kHigh; low != 0) {
+      p += __builtin_ctzll(low) / 8;
+      break;
+    }
+  }
+  while (char_class(*p) == kToken || (*p == '\r' && p[1] != '\n'))
+    ++p;
+  return p;
+}
+// "ITEM:" at the start of a line (the comparison stops at the line's '\n').
+bool starts_item(const char *p) {
+  for (const char c : kItem)
+    if (*p++ != c)
+      return false;
+  return true;
+}
+
+// One step of parsing an atom line: a run of skipped columns or one value.
+struct Field {
+  enum Kind { Skip, Id, Int, Real, Positive } kind = Skip;
+  std::size_t column = 0; // of the first column (from 0)
+  std::size_t count = 1;  // columns skipped
+  std::int64_t *id = nullptr;
+  int *integer = nullptr;
+  double *real = nullptr;
+};
+
+// Parses atom lines into the arrays of a frame, with the error messages of the reader.
+class AtomLineParser {
+public:
+  AtomLineParser(const LineReader &lines, std::size_t announced, std::size_t columns,
+                 std::vector<Field> fields)
+      : lines_(lines), announced_(announced), columns_(columns), fields_(std::move(fields)) {}
+
+  // Parses the lines of [text, end), each ending in '\n', but at most `max`, into rows `row`, `row` + 1,
+  // ...; the first is line number `number`. Returns the end of the last line parsed; `count` becomes
+  // their number.
+  const char *parse(const char *text, const char *end, std::size_t max, std::size_t row, std::size_t number,
+                    std::size_t &count) const {
+    for (count = 0; count < max && text != end; ++count)
+      text = parse_line(text, end, row + count, number + count);
+    return text;
+  }
+
+private:
+  // Returns the start of the next line.
+  const char *parse_line(const char *line, const char *limit, std::size_t row, std::size_t number) const {
+    if (starts_item(line))
+      fail(line, number,
+           "ITEM: ATOMS announced " + std::to_string(announced_) + " atoms, found " + std::to_string(row));
+    const char *p = line;
+    for (const Field &f : fields_) {
+      for (std::size_t k = 0; k < f.count; ++k) {
+        p = skip_blanks(p);
+        if (at_line_end(p))
+          fail(line, number,
+               "expected " + std::to_string(columns_) + " columns, found " + std::to_string(f.column + k));
+        const char *const token = p;
+        bool ok = true;
+        switch (f.kind) {
+        case Field::Skip:
+          p = field_end(p, limit);
+          break;
+        case Field::Id:
+          p = field_end(p, limit);
+          ok = parse_integer(std::string_view(token, static_cast<std::size_t>(p - token)), f.id[row]);
+          break;
+        case Field::Int:
+          p = field_end(p, limit);
+          ok = parse_integer(std::string_view(token, static_cast<std::size_t>(p - token)), f.integer[row]);
+          break;
+        case Field::Real:
+        case Field::Positive:
+          p = scan_double(token, f.real[row]);
+          ok = p != nullptr && at_field_end(p) && (f.kind == Field::Real || f.real[row] > 0);
+          break;
+        }
+        if (!ok)
+          fail(line, number,
+               "bad value '" + std::string(token, field_end(token, limit)) + "' in column " +
+                   std::to_string(f.column + k + 1));
+      }
+    }
+    p = skip_blanks(p);
+    if (!at_line_end(p))
+      fail(line, number, "more than " + std::to_string(columns_) + " columns");
+    return p + (*p == '\r' ? 2 : 1);
+  }
+
+  [[noreturn]] void fail(const char *line, std::size_t number, const std::string &what) const {
+    const char *end = line;
+    while (*end != '\n')
+      ++end;
+    if (end != line && end[-1] == '\r')
+      --end;
+    lines_.fail_at(number, what, std::string_view(line, static_cast<std::size_t>(end - line)));
+  }
+
+  const LineReader &lines_;
+  std::size_t announced_, columns_;
+  std::vector<Field> fields_;
+};
+
+// The number of '\n' in [first, last): whole blocks in a loop the compiler vectorises, then the tail.
+std::size_t count_lines(const char *first, const char *last) {
+  constexpr std::ptrdiff_t kBlock = 128; // its count fits the 8-bit counter
+  std::size_t lines = 0;
+  for (; last - first >= kBlock; first += kBlock) {
+    unsigned char newlines = 0;
+    for (std::ptrdiff_t k = 0; k < kBlock; ++k)
+      newlines += first[k] == '\n';
+    lines += newlines;
+  }
+  for (; first != last; ++first)
+    lines += *first == '\n';
+  return lines;
+}
+
+// Reads the n atom lines, block by block as the line reader holds them (a mapped file: all at once).
+// A block is split on `threads` threads at line starts. Thread k > 0 first counts the lines of part
+// k - 1, so that it knows the row of its first line from those counts, while thread 0 already parses.
+void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &frame, unsigned threads,
+                std::array<std::vector<int>, 3> &image) {
   const auto reserve = [&](std::size_t size) {
     frame.resize(size);
     frame.type.resize(layout.has_type ? size : 0);
     for (int d = 0; d < 3; ++d)
       image[d].resize(layout.image_column[d] ? size : 0);
   };
-  reserve(0);
   const std::size_t ncolumns = layout.columns.size();
-  // Parses atom line `line` (line number `number`) into row i.
-  const auto parse = [&](std::string_view line, std::size_t i, std::size_t number) {
-    if (is_item(line))
-      lines.fail_at(
-          number, "ITEM: ATOMS announced " + std::to_string(n) + " atoms, found " + std::to_string(i), line);
-    std::string_view rest = line;
+  // The fields of a line, pointing into the storage of the current size.
+  const auto fields = [&] {
+    std::vector<Field> result;
     for (std::size_t c = 0; c < ncolumns; ++c) {
-      const std::string_view token = next_token(rest);
-      if (token.empty())
-        lines.fail_at(number, "expected " + std::to_string(ncolumns) + " columns, found " + std::to_string(c),
-                      line);
-      bool ok = true;
+      Field f;
+      f.column = c;
       switch (layout.columns[c]) {
       case Column::Skip:
+        if (!result.empty() && result.back().kind == Field::Skip) {
+          ++result.back().count;
+          continue;
+        }
         break;
       case Column::Id:
-        ok = parse_integer(token, frame.id[i]);
+        f.kind = Field::Id;
+        f.id = frame.id.data();
         break;
       case Column::Type:
-        ok = parse_integer(token, frame.type[i]);
+        f.kind = Field::Int;
+        f.integer = frame.type.data();
         break;
       case Column::X:
       case Column::Xu:
-        ok = parse_double(token, frame.x[i]);
+        f.kind = Field::Real;
+        f.real = frame.x.data();
         break;
       case Column::Y:
       case Column::Yu:
-        ok = parse_double(token, frame.y[i]);
+        f.kind = Field::Real;
+        f.real = frame.y.data();
         break;
       case Column::Z:
       case Column::Zu:
-        ok = parse_double(token, frame.z[i]);
+        f.kind = Field::Real;
+        f.real = frame.z.data();
         break;
       case Column::Ix:
-        ok = parse_integer(token, image[0][i]);
-        break;
       case Column::Iy:
-        ok = parse_integer(token, image[1][i]);
-        break;
       case Column::Iz:
-        ok = parse_integer(token, image[2][i]);
+        f.kind = Field::Int;
+        f.integer = image[static_cast<int>(layout.columns[c]) - static_cast<int>(Column::Ix)].data();
         break;
       case Column::Radius:
       case Column::Diameter:
-        ok = parse_double(token, frame.radius[i]) && frame.radius[i] > 0;
+        f.kind = Field::Positive;
+        f.real = frame.radius.data();
         break;
       }
-      if (!ok)
-        lines.fail_at(number, "bad value '" + std::string(token) + "' in column " + std::to_string(c + 1),
-                      line);
+      result.push_back(f);
     }
-    if (!trim(rest).empty())
-      lines.fail_at(number, "more than " + std::to_string(ncolumns) + " columns", line);
+    return result;
   };
+  reserve(0);
 
   constexpr std::size_t kLinesPerThread = 4096;
-  std::vector<std::string_view> block;
   for (std::size_t i = 0; i < n;) {
-    const std::size_t count = lines.next_lines(n - i, block);
-    if (count == 0)
+    const std::string_view text = lines.buffered_lines();
+    if (text.empty())
       lines.fail("unexpected end of file: ITEM: ATOMS announced " + std::to_string(n) + " atoms, found " +
                      std::to_string(i),
                  "");
-    if (i + count > frame.size())
-      reserve(std::min(n, std::max(i + count, 2 * frame.size())));
-    const std::size_t first_number = lines.line_number() + 1 - count;
-    const std::size_t parts = std::clamp<std::size_t>(count / kLinesPerThread, 1, threads);
+    // Storage for the lines the text can hold: a good atom line takes at least 2 bytes per column, and
+    // the first shorter one stops the parse. So a bogus atom count cannot exhaust memory.
+    const std::size_t rows = std::min(n - i, text.size() / (2 * ncolumns) + 1);
+    if (i + rows > frame.size())
+      reserve(std::min(n, std::max(i + rows, 2 * frame.size())));
+    const AtomLineParser parser(lines, n, ncolumns, fields());
+    const std::size_t first_number = lines.line_number() + 1;
+    if (text.back() != '\n') { // the last line of the input, without a terminator
+      const std::string line = std::string(text) + '\n';
+      std::size_t count = 0;
+      parser.parse(line.data(), line.data() + line.size(), 1, i, first_number, count);
+      lines.skip(text.size(), 1);
+      ++i;
+      continue;
+    }
+    // Parts of about equal size, estimated from the length of the first line; the last one takes the
+    // rest of the text.
+    const char *const first = text.data(), *const last = first + text.size();
+    const auto line_length = static_cast<std::size_t>(std::find(first, last, '\n') - first) + 1;
+    const std::size_t estimate = std::min(text.size(), rows * line_length);
+    const std::size_t parts = std::clamp<std::size_t>(rows / kLinesPerThread, 1, threads);
+    std::vector<const char *> start(parts + 1, last);
+    start[0] = first;
+    for (std::size_t k = 1; k < parts; ++k)
+      start[k] = std::max(start[k - 1], std::find(first + estimate * k / parts, last, '\n') + 1);
+    std::vector<std::promise<std::size_t>> counted(parts - 1); // lines of part k, from thread k + 1
+    std::vector<std::shared_future<std::size_t>> counts;
+    for (auto &promise : counted)
+      counts.push_back(promise.get_future().share());
+    std::vector<std::size_t> parsed(parts, 0);
+    std::vector<const char *> end(parts);
     std::vector<std::exception_ptr> errors(parts);
     const auto work = [&](std::size_t part) {
       try {
-        for (std::size_t b = count * part / parts; b < count * (part + 1) / parts; ++b)
-          parse(block[b], i + b, first_number + b);
+        std::size_t before = 0; // lines of the earlier parts
+        if (part > 0) {
+          counted[part - 1].set_value(count_lines(start[part - 1], start[part]));
+          for (std::size_t k = 0; k < part; ++k)
+            before += counts[k].get();
+        }
+        end[part] = before < rows ? parser.parse(start[part], start[part + 1], rows - before, i + before,
+                                                 first_number + before, parsed[part])
+                                  : start[part];
       } catch (...) {
         errors[part] = std::current_exception();
       }
@@ -269,6 +451,14 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     for (const auto &error : errors) // the first bad line wins
       if (error)
         std::rethrow_exception(error);
+    std::size_t count = 0;
+    const char *stop = first;
+    for (std::size_t part = 0; part < parts; ++part)
+      if (parsed[part] > 0) {
+        count += parsed[part];
+        stop = end[part];
+      }
+    lines.skip(static_cast<std::size_t>(stop - first), count);
     i += count;
   }
   if (layout.has_diameter)
@@ -328,7 +518,7 @@ bool TextDumpReader::next(Frame &frame) {
       const Layout layout = make_layout(header.substr(5), lines_, line);
       if (layout.images() && !frame.box)
         lines_.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
-      read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_);
+      read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
       return true;
     } else {
       // Unknown section: skip its lines up to the next ITEM:.

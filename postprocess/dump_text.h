@@ -21,6 +21,7 @@ public:
 private:
   LineReader lines_;
   unsigned threads_;
+  std::array<std::vector<int>, 3> image_; // image flags of the atoms being read
 };
 
 } // namespace sinter

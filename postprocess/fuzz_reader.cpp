@@ -10,8 +10,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
   constexpr std::size_t kMaxAnalysed = 2000; // keeps pathological all-pairs inputs fast
   try {
+    // Both ways of reading: all bytes in memory (like a mapped file) and through the buffer (like gzip).
+    const bool streamed = size % 4 >= 2;
     sinter::TextDumpReader reader(
-        sinter::memory_source(std::string_view(reinterpret_cast<const char *>(data), size)), "fuzz");
+        sinter::memory_source(std::string_view(reinterpret_cast<const char *>(data), size), streamed),
+        "fuzz");
     sinter::Frame frame;
     std::optional<sinter::Analysis> analysis;
     sinter::StepTimes times;

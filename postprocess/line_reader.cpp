@@ -2,6 +2,10 @@
 
 #include "frame.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -46,32 +50,87 @@ private:
   gzFile file_;
 };
 
+// A plain regular file, mapped into memory.
+class MappedFileSource final : public ByteSource {
+public:
+  MappedFileSource(void *map, std::size_t size) : map_(map), size_(size) {}
+  ~MappedFileSource() override {
+    if (size_ > 0)
+      munmap(map_, size_);
+  }
+  MappedFileSource(const MappedFileSource &) = delete;
+  MappedFileSource &operator=(const MappedFileSource &) = delete;
+
+  std::size_t read(char *, std::size_t) override { return 0; }
+  std::optional<std::string_view> contents() const override {
+    return std::string_view(static_cast<const char *>(map_), size_);
+  }
+
+private:
+  void *map_;
+  std::size_t size_;
+};
+
+// The mapping of `path` when it is a regular file without the gzip magic bytes that can be mapped.
+std::unique_ptr<ByteSource> map_plain_file(const std::string &path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    return nullptr; // GzFileSource reports why
+  std::unique_ptr<ByteSource> mapped;
+  struct stat status {};
+  unsigned char magic[2] = {};
+  if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode) &&
+      !(pread(fd, magic, 2, 0) == 2 && magic[0] == 0x1f && magic[1] == 0x8b)) {
+    const auto size = static_cast<std::size_t>(status.st_size);
+    void *map = size > 0 ? mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0) : nullptr;
+    if (map != MAP_FAILED)
+      mapped = std::make_unique<MappedFileSource>(map, size);
+  }
+  ::close(fd);
+  return mapped;
+}
+
 class MemorySource final : public ByteSource {
 public:
-  explicit MemorySource(std::string_view bytes) : bytes_(bytes) {}
+  MemorySource(std::string_view bytes, bool streamed) : bytes_(bytes), streamed_(streamed) {}
   std::size_t read(char *buffer, std::size_t size) override {
     const std::size_t n = std::min(size, bytes_.size());
     std::memcpy(buffer, bytes_.data(), n);
     bytes_.remove_prefix(n);
     return n;
   }
+  std::optional<std::string_view> contents() const override {
+    return streamed_ ? std::nullopt : std::optional(bytes_);
+  }
 
 private:
   std::string_view bytes_;
+  bool streamed_;
 };
 
 } // namespace
 
 std::unique_ptr<ByteSource> open_file(const std::string &path) {
+  if (auto mapped = map_plain_file(path))
+    return mapped;
   return std::make_unique<GzFileSource>(path);
 }
 
-std::unique_ptr<ByteSource> memory_source(std::string_view bytes) {
-  return std::make_unique<MemorySource>(bytes);
+std::unique_ptr<ByteSource> memory_source(std::string_view bytes, bool streamed) {
+  return std::make_unique<MemorySource>(bytes, streamed);
 }
 
 LineReader::LineReader(std::unique_ptr<ByteSource> source, std::string name)
-    : source_(std::move(source)), name_(std::move(name)), buffer_(kChunk) {}
+    : source_(std::move(source)), name_(std::move(name)) {
+  if (const auto bytes = source_->contents()) {
+    data_ = bytes->data();
+    end_ = bytes->size();
+    eof_ = true;
+  } else {
+    buffer_.resize(kChunk);
+    data_ = buffer_.data();
+  }
+}
 
 bool LineReader::fill() {
   if (eof_)
@@ -82,6 +141,7 @@ bool LineReader::fill() {
   begin_ = 0;
   if (buffer_.size() - end_ < kChunk / 2)
     buffer_.resize(buffer_.size() * 2);
+  data_ = buffer_.data();
   const std::size_t n = source_->read(buffer_.data() + end_, buffer_.size() - end_);
   eof_ = n == 0;
   end_ += n;
@@ -89,21 +149,15 @@ bool LineReader::fill() {
 }
 
 bool LineReader::next(std::string_view &line) {
-  if (unread_) {
-    unread_ = false;
-    line = line_;
-    ++line_number_;
-    return true;
-  }
   std::size_t scanned = begin_;
   const char *newline = nullptr;
-  while ((newline = static_cast<const char *>(std::memchr(buffer_.data() + scanned, '\n', end_ - scanned))) ==
+  while ((newline = static_cast<const char *>(std::memchr(data_ + scanned, '\n', end_ - scanned))) ==
          nullptr) {
     scanned = end_ - begin_; // relative to the tail that fill() moves to the front
     if (!fill()) {
       if (begin_ == end_)
         return false;
-      newline = buffer_.data() + end_; // last line without a terminator
+      newline = data_ + end_; // last line without a terminator
       break;
     }
   }
@@ -112,31 +166,32 @@ bool LineReader::next(std::string_view &line) {
 }
 
 std::string_view LineReader::take_line(const char *end) {
-  const char *first = buffer_.data() + begin_;
+  const char *first = data_ + begin_;
   std::size_t length = static_cast<std::size_t>(end - first);
+  line_begin_ = begin_;
   begin_ = std::min(end_, begin_ + length + 1);
   if (length > 0 && first[length - 1] == '\r')
     --length;
-  line_ = std::string_view(first, length);
   ++line_number_;
-  return line_;
+  return std::string_view(first, length);
 }
 
-std::size_t LineReader::next_lines(std::size_t max, std::vector<std::string_view> &lines) {
-  lines.clear();
-  std::string_view line;
-  if (max == 0 || !next(line)) // next() refills the buffer when needed; later lines come from it as is
-    return 0;
-  lines.push_back(line);
-  const char *newline = nullptr;
-  while (lines.size() < max && (newline = static_cast<const char *>(
-                                    std::memchr(buffer_.data() + begin_, '\n', end_ - begin_))) != nullptr)
-    lines.push_back(take_line(newline));
-  return lines.size();
+std::string_view LineReader::buffered_lines() {
+  const void *newline = nullptr;
+  while ((newline = ::memrchr(data_ + begin_, '\n', end_ - begin_)) == nullptr)
+    if (!fill())
+      return std::string_view(data_ + begin_, end_ - begin_);
+  return std::string_view(
+      data_ + begin_, static_cast<std::size_t>(static_cast<const char *>(newline) + 1 - (data_ + begin_)));
+}
+
+void LineReader::skip(std::size_t bytes, std::size_t lines) {
+  begin_ += bytes;
+  line_number_ += lines;
 }
 
 void LineReader::unread() {
-  unread_ = true;
+  begin_ = line_begin_;
   --line_number_;
 }
 

@@ -1,8 +1,10 @@
-// Line-by-line access to a (possibly gzip-compressed) file through one large buffer.
+// Line-by-line access to a (possibly gzip-compressed) file: a plain file is mapped into memory, other
+// input is read through one large buffer.
 #pragma once
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,12 +17,15 @@ public:
   virtual ~ByteSource() = default;
   // Reads up to `size` bytes into `buffer`; returns 0 at the end. Throws InputError on read errors.
   virtual std::size_t read(char *buffer, std::size_t size) = 0;
+  // All of the bytes at once when the source holds them in memory (then read() is not called).
+  virtual std::optional<std::string_view> contents() const { return std::nullopt; }
 };
 
-// A file on disk, plain or gzip-compressed (zlib detects which).
+// A file on disk, plain or gzip-compressed. A plain regular file is mapped into memory; gzip files and
+// anything that cannot be mapped (pipes) are read through zlib, which detects the compression.
 std::unique_ptr<ByteSource> open_file(const std::string &path);
-// Bytes in memory (the caller keeps them alive).
-std::unique_ptr<ByteSource> memory_source(std::string_view bytes);
+// Bytes in memory (the caller keeps them alive); `streamed`: handed out by read() only, like a pipe.
+std::unique_ptr<ByteSource> memory_source(std::string_view bytes, bool streamed = false);
 
 class LineReader {
 public:
@@ -29,11 +34,14 @@ public:
   // The next line without its line terminator; false at the end of the input. The view stays valid
   // until the next call.
   bool next(std::string_view &line);
-  // Up to `max` next lines into `lines`, as many as the buffer holds (at least one unless at the end of
-  // the input); returns how many. The views stay valid until the next call of next() or next_lines();
-  // the last one is line number line_number().
-  std::size_t next_lines(std::size_t max, std::vector<std::string_view> &lines);
-  // Makes the next call to next() return the current line again.
+  // The unread complete lines that the buffer holds (for a mapped file: all of them), with their '\n'
+  // terminators; reads on first when it holds none. At the end of the input the last line, which has
+  // no terminator; empty after it. The text stays valid until the next call of another member.
+  std::string_view buffered_lines();
+  // Marks the first `bytes` of buffered_lines(), `lines` whole lines, as read: the last of them is
+  // line number line_number() then.
+  void skip(std::size_t bytes, std::size_t lines);
+  // Makes the next call to next() return the line it returned last again.
   void unread();
   // Number of the line last returned by next(), counting from 1.
   std::size_t line_number() const { return line_number_; }
@@ -48,11 +56,11 @@ private:
 
   std::unique_ptr<ByteSource> source_;
   std::string name_;
-  std::vector<char> buffer_;
-  std::size_t begin_ = 0, end_ = 0; // unread bytes are buffer_[begin_, end_)
+  std::vector<char> buffer_;        // empty when the source holds its contents in memory
+  const char *data_ = nullptr;      // buffer_ or the contents
+  std::size_t begin_ = 0, end_ = 0; // unread bytes are data_[begin_, end_)
   bool eof_ = false;
-  bool unread_ = false;
-  std::string_view line_;
+  std::size_t line_begin_ = 0; // offset of the line last returned by next()
   std::size_t line_number_ = 0;
 };
 

@@ -1,11 +1,14 @@
 #include "parse_number.h"
 
 #include <cmath>
+#include <string>
 
-namespace sinter::detail {
+namespace sinter {
+
+namespace detail {
 
 bool parse_double_fallback(const char *first, const char *last, bool negative, double &value) {
-  // The syntax was checked by parse_double; the library rounds correctly. No sign here: from_chars
+  // The syntax was checked by scan_double; the library rounds correctly. No sign here: from_chars
   // does not accept '+'.
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || ptr != last || !std::isfinite(value))
@@ -15,4 +18,12 @@ bool parse_double_fallback(const char *first, const char *last, bool negative, d
   return true;
 }
 
-} // namespace sinter::detail
+} // namespace detail
+
+bool parse_double(std::string_view text, double &value) {
+  // scan_double needs a character after the number that cannot continue it.
+  const std::string terminated = std::string(text) + '\n';
+  return scan_double(terminated.data(), value) == terminated.data() + text.size();
+}
+
+} // namespace sinter

@@ -190,28 +190,36 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
   EXPECT_EQ(p.neighbour_searches(), 2u);
 }
 
+// n random particles of radius 0.6 in a 10-wide cell with the given tilt, periodic along x and y, all
+// shifted by 30 along x (outside the cell, which the search must wrap).
+Frame random_in_tilted_box(std::size_t n, double tilt, std::mt19937_64 &rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Frame f;
+  f.resize(n);
+  Box box;
+  box.lo = {-5, -5, -5};
+  box.hi = {5, 5, 5};
+  box.xy = tilt;
+  box.xz = -tilt;
+  box.yz = tilt / 2;
+  box.periodic = {true, true, false};
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double s[3] = {u(rng), u(rng), u(rng)};
+    f.x[i] = box.lo[0] + 10 * s[0] + box.xy * s[1] + box.xz * s[2] + 30;
+    f.y[i] = box.lo[1] + 10 * s[1] + box.yz * s[2];
+    f.z[i] = box.lo[2] + 10 * s[2];
+    f.id[i] = static_cast<std::int64_t>(i);
+    f.radius[i] = 0.6;
+  }
+  f.box = box;
+  return f;
+}
+
 TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0, 1);
   for (const double tilt : {0.0, 2.5}) {
-    Frame f;
-    f.resize(400);
-    Box box;
-    box.lo = {-5, -5, -5};
-    box.hi = {5, 5, 5};
-    box.xy = tilt;
-    box.xz = -tilt;
-    box.yz = tilt / 2;
-    box.periodic = {true, true, false};
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const double s[3] = {u(rng), u(rng), u(rng)};
-      f.x[i] = box.lo[0] + 10 * s[0] + box.xy * s[1] + box.xz * s[2] + 30; // some far outside the cell
-      f.y[i] = box.lo[1] + 10 * s[1] + box.yz * s[2];
-      f.z[i] = box.lo[2] + 10 * s[2];
-      f.id[i] = static_cast<std::int64_t>(i);
-      f.radius[i] = 0.6;
-    }
-    f.box = box;
+    Frame f = random_in_tilted_box(400, tilt, rng);
+    Box box = *f.box;
     const double cutoff = 1.5;
     const auto pairs = find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, &box, cutoff, 2);
     std::size_t expected = 0;
@@ -225,6 +233,76 @@ TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
     EXPECT_GT(expected, 100u);
     for (const Pair &p : pairs)
       EXPECT_LT(p.i, p.j);
+  }
+}
+
+// All pairs closer than the cutoff, as find_pairs computes the squared distance, sorted by i and j.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Frame &f, double cutoff) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i < f.size(); ++i)
+    for (std::uint32_t j = i + 1; j < f.size(); ++j) {
+      const double dx = f.x[i] - f.x[j], dy = f.y[i] - f.y[j], dz = f.z[i] - f.z[j];
+      if (dx * dx + dy * dy + dz * dz < cutoff * cutoff)
+        pairs.emplace_back(i, j);
+    }
+  return pairs;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_of(const Frame &f, const Box *box, double cutoff,
+                                                              unsigned threads) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (const Pair &p : find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, box, cutoff, threads))
+    pairs.emplace_back(p.i, p.j);
+  return pairs;
+}
+
+TEST(Neighbours, GridAndKdTreeFindExactlyTheBruteForcePairsInOrder) {
+  // Uniform, clustered (many pairs at distances near the cutoff: a lattice of the cutoff's spacing) and
+  // flat sets; each again with a far outlier appended, which makes the grid too sparse and find_pairs
+  // takes the kd-tree.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int shape = 0; shape < 3; ++shape)
+    for (const double cutoff : {0.05, 0.2, 0.7}) {
+      Frame f;
+      f.resize(3000);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const double lattice[3] = {cutoff * static_cast<double>(i % 15),
+                                   cutoff * static_cast<double>(i / 15 % 15),
+                                   cutoff * static_cast<double>(i / 225)};
+        f.x[i] = shape == 1 ? lattice[0] : u(rng);
+        f.y[i] = shape == 1 ? lattice[1] : u(rng);
+        f.z[i] = shape == 1 ? lattice[2] : shape == 2 ? 0.25 : u(rng);
+        f.id[i] = static_cast<std::int64_t>(i);
+        f.radius[i] = 1;
+      }
+      const auto expected = brute_force_pairs(f, cutoff);
+      EXPECT_GT(expected.size(), 100u);
+      for (unsigned threads : {1u, 2u})
+        EXPECT_EQ(pairs_of(f, nullptr, cutoff, threads), expected)
+            << shape << " " << cutoff << " " << threads;
+      Frame outlier = f;
+      outlier.resize(f.size() + 1);
+      outlier.x.back() = outlier.y.back() = outlier.z.back() = 1e9;
+      EXPECT_EQ(pairs_of(outlier, nullptr, cutoff, 2), expected) << shape << " " << cutoff << " kd-tree";
+    }
+}
+
+TEST(Neighbours, GridAndKdTreeAgreeInPeriodicAndTriclinicBoxes) {
+  // The same pairs with and without a far outlier along the non-periodic axis (kd-tree and grid).
+  std::mt19937_64 rng(19);
+  for (const double tilt : {0.0, 2.5}) {
+    const Frame f = random_in_tilted_box(2000, tilt, rng);
+    const Box &box = *f.box;
+    for (const double cutoff : {0.4, 1.5}) {
+      const auto grid = pairs_of(f, &box, cutoff, 2);
+      EXPECT_GT(grid.size(), 300u);
+      Frame outlier = f;
+      outlier.resize(f.size() + 1);
+      outlier.x.back() = outlier.y.back() = 0;
+      outlier.z.back() = 1e9;
+      EXPECT_EQ(pairs_of(outlier, &box, cutoff, 1), grid) << "tilt " << tilt << " cutoff " << cutoff;
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include "test_util.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -36,6 +37,122 @@ TEST(ParseNumber, AgreesWithStrtodOnLiggghtsAndRoundTripFormats) {
     double value = 0;
     ASSERT_TRUE(parse_double(text, value)) << text;
     EXPECT_EQ(value, std::strtod(text, nullptr)) << text; // bit-exact
+  }
+}
+
+// Edge cases of the exact fast path (mantissa up to 2^53, |exponent| <= 22) and of the fallback.
+const char *const kEdgeNumbers[] = {"0",
+                                    "-0",
+                                    "0.0",
+                                    "-0.0",
+                                    "0e0",
+                                    "-0e-5",
+                                    "1",
+                                    "-1",
+                                    "+1",
+                                    "1.23456e-05",
+                                    "-9.87975e-05",
+                                    "1e-05",
+                                    "1e+05",
+                                    "9.90291e-05",
+                                    "0.000970918",
+                                    "-0.000970918",
+                                    "1000000",
+                                    "123456",
+                                    "1e22",
+                                    "1e23",
+                                    "1e-22",
+                                    "1e-23",
+                                    "9007199254740992",
+                                    "9007199254740993",
+                                    "9007199254740991e-22",
+                                    "9007199254740993e-22",
+                                    "4503599627370497.5",
+                                    "0.1",
+                                    "0.2",
+                                    "0.3",
+                                    "2.2250738585072014e-308",
+                                    "2.2250738585072011e-308",
+                                    "4.9406564584124654e-324",
+                                    "2.4703282292062328e-324",
+                                    "1.7976931348623157e308",
+                                    "1e-320",
+                                    "1.0000000000000002",
+                                    "0.30000000000000004",
+                                    "123456789012345678",
+                                    "1234567890123456789012",
+                                    "0.1000000000000000055511151231257827",
+                                    "00000000000000000000000000012.5",
+                                    "0.00000000000000000000000000000000000001",
+                                    "1e300",
+                                    "1e-300",
+                                    "5e-324",
+                                    "3.141592653589793238462643383279",
+                                    "6.02214076e23",
+                                    "1.602176634e-19",
+                                    "7.",
+                                    ".7",
+                                    "-.7e-3",
+                                    "1E5"};
+
+TEST(ParseNumber, EdgeCasesAgreeWithStrtod) {
+  for (const char *text : kEdgeNumbers) {
+    double value = 1;
+    ASSERT_TRUE(parse_double(text, value)) << text;
+    EXPECT_EQ(std::signbit(value), std::signbit(std::strtod(text, nullptr))) << text;
+    EXPECT_EQ(value, std::strtod(text, nullptr)) << text;
+  }
+}
+
+TEST(ParseNumber, RandomDigitsAndExponentsAgreeWithStrtod) {
+  // Random digit strings (1-25 digits, a point anywhere or nowhere, leading zeros) with exponents that
+  // cover the fast path and the whole range of double.
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> length(1, 25), digit(0, 9), exponent(-340, 320), small(-25, 25),
+      coin(0, 3);
+  for (int k = 0; k < 200000; ++k) {
+    std::string text = coin(rng) == 0 ? "-" : "";
+    const int n = length(rng);
+    const int point = std::uniform_int_distribution<int>(0, n + 1)(rng);
+    for (int d = 0; d < n; ++d) {
+      if (d == point)
+        text += '.';
+      text += static_cast<char>('0' + digit(rng));
+    }
+    if (coin(rng) > 0)
+      text += "e" + std::to_string(coin(rng) == 1 ? exponent(rng) : small(rng));
+    errno = 0;
+    const double expected = std::strtod(text.c_str(), nullptr);
+    double value = 0;
+    const bool accepted = parse_double(text, value);
+    if (errno == ERANGE) { // overflow or underflow: rejected, or (underflow) the same value
+      EXPECT_TRUE(!accepted || value == expected) << text;
+      continue;
+    }
+    ASSERT_TRUE(accepted) << text;
+    EXPECT_EQ(value, expected) << text;
+    EXPECT_EQ(std::signbit(value), std::signbit(expected)) << text;
+  }
+}
+
+TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
+  // The atom parser scans numbers in place, followed by a blank, a newline, "\r\n" or the end of the input:
+  // the same values as strtod.
+  std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(std::size(kEdgeNumbers)) +
+                     "\nITEM: ATOMS id x y z radius\n";
+  std::size_t id = 0;
+  for (const char *number : kEdgeNumbers) {
+    ++id;
+    text +=
+        std::to_string(id) + "\t" + number + " " + number + "  " + number + " 1" + (id % 2 ? "\n" : "\r\n");
+  }
+  text.pop_back(); // the last line without its '\n'
+  const Frame f = read_text(text).at(0);
+  for (std::size_t k = 0; k < std::size(kEdgeNumbers); ++k) {
+    const double expected = std::strtod(kEdgeNumbers[k], nullptr);
+    EXPECT_EQ(f.x[k], expected) << kEdgeNumbers[k];
+    EXPECT_EQ(f.z[k], expected) << kEdgeNumbers[k];
+    EXPECT_EQ(std::signbit(f.y[k]), std::signbit(expected)) << kEdgeNumbers[k];
   }
 }
 
@@ -180,15 +297,16 @@ TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
   Frame f = lattice_frame(100000, 2, 1, 8);
   f.step = 3;
   std::string text = dump_text({f, f}, {"id", "type", "x", "y", "z", "ix", "iy", "iz", "radius"});
-  for (unsigned threads : {1u, 2u, 3u}) {
-    TextDumpReader reader(memory_source(text), "mem", threads);
-    Frame g;
-    for (int k = 0; k < 2; ++k) {
-      ASSERT_TRUE(reader.next(g));
-      expect_same_particles(g, f, 0);
+  for (const bool streamed : {false, true})
+    for (unsigned threads : {1u, 2u, 3u}) {
+      TextDumpReader reader(memory_source(text, streamed), "mem", threads);
+      Frame g;
+      for (int k = 0; k < 2; ++k) {
+        ASSERT_TRUE(reader.next(g));
+        expect_same_particles(g, f, 0);
+      }
+      EXPECT_FALSE(reader.next(g));
     }
-    EXPECT_FALSE(reader.next(g));
-  }
   // Bad values at atoms 70000 and 90000 (lines 70010 and 90010): the first one is reported.
   const auto replace_line = [&](std::size_t number, const std::string &line) {
     std::size_t begin = 0;
@@ -198,15 +316,16 @@ TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
   };
   replace_line(90010, "1 1 0 0 0 0 0 0 bad");
   replace_line(70010, "1 1 0 0 0 0 0 0 -2");
-  for (unsigned threads : {1u, 2u}) {
-    EXPECT_EQ(error_of([&] {
-                TextDumpReader reader(memory_source(text), "mem", threads);
-                Frame g;
-                reader.next(g);
-              }),
-              "mem:70010: bad value '-2' in column 9: '1 1 0 0 0 0 0 0 -2'")
-        << threads << " threads";
-  }
+  for (const bool streamed : {false, true})
+    for (unsigned threads : {1u, 2u, 3u}) {
+      EXPECT_EQ(error_of([&] {
+                  TextDumpReader reader(memory_source(text, streamed), "mem", threads);
+                  Frame g;
+                  reader.next(g);
+                }),
+                "mem:70010: bad value '-2' in column 9: '1 1 0 0 0 0 0 0 -2'")
+          << threads << " threads, streamed " << streamed;
+    }
 }
 
 struct BadInput {

@@ -53,8 +53,31 @@ std::vector<Frame> read_text_file(const std::string &path) {
 }
 
 std::vector<Frame> read_text(const std::string &text) {
+  // The two ways of reading must agree, in frames and in errors: all bytes in memory at once (like a
+  // mapped file) and streamed through the line buffer (like a gzip file).
+  std::vector<Frame> streamed;
+  std::string streamed_error;
+  try {
+    TextDumpReader reader(memory_source(text, true), "mem");
+    streamed = read_all(reader);
+  } catch (const InputError &e) {
+    streamed_error = e.what();
+  }
   TextDumpReader reader(memory_source(text), "mem");
-  return read_all(reader);
+  std::vector<Frame> frames;
+  try {
+    frames = read_all(reader);
+  } catch (const InputError &e) {
+    EXPECT_EQ(streamed_error, e.what()) << "streamed and in memory";
+    throw;
+  }
+  EXPECT_EQ(streamed_error, "") << "streamed";
+  EXPECT_EQ(streamed.size(), frames.size()) << "streamed";
+  for (std::size_t k = 0; k < std::min(streamed.size(), frames.size()); ++k) {
+    EXPECT_EQ(streamed[k].step, frames[k].step);
+    expect_same_particles(streamed[k], frames[k], 0);
+  }
+  return frames;
 }
 
 Frame sorted_by_id(const Frame &f) {

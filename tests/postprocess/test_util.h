@@ -17,7 +17,8 @@ void write_file(const std::filesystem::path &path, const std::string &text);
 void write_gzip(const std::filesystem::path &path, const std::string &text);
 std::string read_file(const std::filesystem::path &path);
 
-// All frames of a dump text file / of a text given in memory (named "mem").
+// All frames of a dump text file / of a text given in memory (named "mem"; read both in memory and
+// streamed, which must agree).
 std::vector<Frame> read_text_file(const std::string &path);
 std::vector<Frame> read_text(const std::string &text);
 
