@@ -127,9 +127,9 @@ void FixSinterImplicit::addContact(int i, int j, int type_j, const double *norma
   contact.lever = lever;
   contact.normalDashpot =
       share * (neck_averaging_ ? stepAveragedNormalDashpot(c, g.equivalent_radius, overlap, update->dt)
-                               : normalDashpot(c, g.neck_radius));
+                               : normalDashpot(c, g.neck_radius_squared));
   contact.tangentialDashpot =
-      tangential ? share * tangentialDashpot(c, g.equivalent_radius, g.neck_radius) : 0.0;
+      tangential ? share * tangentialDashpot(c, g.equivalent_radius, g.neck_radius_squared) : 0.0;
   contact.attraction = share * sinteringForce(c, g.equivalent_radius, g.neck_radius);
   contacts_.push_back(contact);
   geometry_.push_back(g);

@@ -42,11 +42,11 @@ public:
     const Coefficients &c = state_.parameters.at(sidata.itype, sidata.jtype);
     const liggghts::ContactGeometry g =
         liggghts::contactGeometry(c, sidata.is_wall, sidata.radi, sidata.radj, sidata.deltan);
-    const double dashpot = normalDashpot(c, g.neck_radius);
+    const double dashpot = normalDashpot(c, g.neck_radius_squared);
     // The dashpots of Eqs. (2a) and (2b) of this contact, for the tangential model that runs next
     // (eta = 0 without `tangential sintering`).
     sidata.gamman = dashpot;
-    sidata.gammat = tangentialDashpot(c, g.equivalent_radius, g.neck_radius);
+    sidata.gammat = tangentialDashpot(c, g.equivalent_radius, g.neck_radius_squared);
 
     const double dt = update->dt;
     const double pair_mobility = 1.0 / sidata.meff; // a wall's meff is the sphere's mass

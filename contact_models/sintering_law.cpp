@@ -28,13 +28,14 @@ Coefficients makeCoefficients(const Material &material, double temperature) {
 }
 
 double stepAveragedNormalDashpot(const Coefficients &c, double equivalent_radius, double overlap, double dt) {
-  const double a = neckRadius(c, equivalent_radius, overlap);
+  const double a2 = neckRadiusSquared(c, equivalent_radius, overlap);
+  const double a = std::sqrt(a2);
   const double r2 = equivalent_radius * equivalent_radius;
   const double reduced_step = dt * c.inverseTimeUnit / (r2 * r2);
   const double x = exact::neckRatio(a / equivalent_radius, reduced_step, c.dihedralAngle);
   const double growth = 0.5 * x * x * equivalent_radius - std::max(overlap, 0.0);
   if (!(growth > 0.0))
-    return normalDashpot(c, a);
+    return normalDashpot(c, a2);
   return sinteringForce(c, equivalent_radius, a) * dt / growth;
 }
 

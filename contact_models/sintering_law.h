@@ -54,14 +54,17 @@ inline double equivalentRadius(double radius1, double radius2);
 // R* of a sphere on a flat wall, the limit R2 -> infinity.
 inline double wallEquivalentRadius(double radius);
 
+// Coble neck a^2 = 2 R* h, capped at (R* sin(psi/2))^2; zero for h <= 0. The dashpots depend on a^2
+// only, so that the square root of a stays off their path.
+inline double neckRadiusSquared(const Coefficients &c, double equivalent_radius, double overlap);
 // Coble neck a = sqrt(2 R* h), capped at R* sin(psi/2); zero for h <= 0.
 inline double neckRadius(const Coefficients &c, double equivalent_radius, double overlap);
 // F_s = pi gamma_s [4 R* (1 - cos(psi/2)) + a sin(psi/2)], the attraction of Eq. (2a).
 inline double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius);
-// c_n = pi a^4 / (8 Delta_b), Eq. (2a).
-inline double normalDashpot(const Coefficients &c, double neck_radius);
-// eta c_t = eta pi a^2 R*^2 / (8 Delta_b), Eq. (2b).
-inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius);
+// c_n = pi a^4 / (8 Delta_b), Eq. (2a), from a^2.
+inline double normalDashpot(const Coefficients &c, double neck_radius_squared);
+// eta c_t = eta pi a^2 R*^2 / (8 Delta_b), Eq. (2b), from a^2.
+inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius_squared);
 
 // Overlaps below this fraction of R* count as this much when judging how fast an overlap changes, so
 // that a contact that just formed (h -> 0) is judged by its absolute change.
@@ -102,20 +105,23 @@ inline double equivalentRadius(double radius1, double radius2) {
   return 2.0 * radius1 * radius2 / (radius1 + radius2);
 }
 inline double wallEquivalentRadius(double radius) { return 2.0 * radius; }
-inline double neckRadius(const Coefficients &c, double equivalent_radius, double overlap) {
+inline double neckRadiusSquared(const Coefficients &c, double equivalent_radius, double overlap) {
   if (overlap <= 0.0)
     return 0.0;
-  return std::min(std::sqrt(2.0 * equivalent_radius * overlap), c.maxNeckRatio * equivalent_radius);
+  const double largest = c.maxNeckRatio * equivalent_radius;
+  return std::min(2.0 * equivalent_radius * overlap, largest * largest);
+}
+inline double neckRadius(const Coefficients &c, double equivalent_radius, double overlap) {
+  return std::sqrt(neckRadiusSquared(c, equivalent_radius, overlap));
 }
 inline double sinteringForce(const Coefficients &c, double equivalent_radius, double neck_radius) {
   return c.radiusDriving * equivalent_radius + c.neckDriving * neck_radius;
 }
-inline double normalDashpot(const Coefficients &c, double neck_radius) {
-  const double a2 = neck_radius * neck_radius;
-  return c.normalViscosity * a2 * a2;
+inline double normalDashpot(const Coefficients &c, double neck_radius_squared) {
+  return c.normalViscosity * neck_radius_squared * neck_radius_squared;
 }
-inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius) {
-  return c.tangentialViscosity * neck_radius * neck_radius * equivalent_radius * equivalent_radius;
+inline double tangentialDashpot(const Coefficients &c, double equivalent_radius, double neck_radius_squared) {
+  return c.tangentialViscosity * neck_radius_squared * equivalent_radius * equivalent_radius;
 }
 inline double overlapScale(double overlap, double equivalent_radius) {
   return std::max(overlap, kOverlapFloor * equivalent_radius);

@@ -170,12 +170,14 @@ private:
 // R* and the Coble neck of a contact (sintering_law.h); a wall is the limit R2 -> infinity.
 struct ContactGeometry {
   double equivalent_radius;
+  double neck_radius_squared;
   double neck_radius;
 };
 inline ContactGeometry contactGeometry(const Coefficients &c, bool wall, double radius_i, double radius_j,
                                        double overlap) {
   const double rstar = wall ? wallEquivalentRadius(radius_i) : equivalentRadius(radius_i, radius_j);
-  return {rstar, neckRadius(c, rstar, overlap)};
+  const double a2 = neckRadiusSquared(c, rstar, overlap);
+  return {rstar, a2, std::sqrt(a2)};
 }
 
 // Stops the run when the explicit dashpot of a contact (on the contact's share of mobility) is beyond

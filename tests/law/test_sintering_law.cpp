@@ -49,6 +49,9 @@ TEST(Geometry, EquivalentRadiusAndCobleNeck) {
   EXPECT_EQ(neckRadius(c, 1.5, -0.1), 0.0);
   // Capped at R* sin(psi/2).
   EXPECT_DOUBLE_EQ(neckRadius(c, 1.5, 10.0), 1.5 * std::sin(73.0 * kDegree));
+  EXPECT_DOUBLE_EQ(neckRadiusSquared(c, 1.5, 0.03), 2.0 * 1.5 * 0.03);
+  EXPECT_DOUBLE_EQ(neckRadiusSquared(c, 1.5, 10.0), std::pow(1.5 * std::sin(73.0 * kDegree), 2));
+  EXPECT_EQ(neckRadiusSquared(c, 1.5, -0.1), 0.0);
 }
 
 TEST(Forces, NormalLawByHand) {
@@ -61,11 +64,12 @@ TEST(Forces, NormalLawByHand) {
       kPi * 1.72 * (4.0 * rstar * (1.0 - std::cos(73.0 * kDegree)) + a * std::sin(73.0 * kDegree));
   EXPECT_NEAR(sinteringForce(c, rstar, a), fs, 1e-12 * fs);
   const double cn = kPi * std::pow(a, 4) / (8.0 * delta_b);
-  EXPECT_NEAR(normalDashpot(c, a), cn, 1e-12 * cn);
+  EXPECT_NEAR(normalDashpot(c, a * a), cn, 1e-12 * cn);
   const double ct = 0.4 * kPi * a * a * rstar * rstar / (8.0 * delta_b);
-  EXPECT_NEAR(tangentialDashpot(c, rstar, a), ct, 1e-12 * ct);
+  EXPECT_NEAR(tangentialDashpot(c, rstar, a * a), ct, 1e-12 * ct);
   // c_t / c_n = eta (R*/a)^2 (physics notes).
-  EXPECT_NEAR(tangentialDashpot(c, rstar, a) / normalDashpot(c, a), 0.4 * rstar * rstar / (a * a), 1e-12);
+  EXPECT_NEAR(tangentialDashpot(c, rstar, a * a) / normalDashpot(c, a * a), 0.4 * rstar * rstar / (a * a),
+              1e-12);
   // Independent numbers: F_s = pi 1.72 (2.830513 * 22e-6 + 0.956305 * sqrt(0.04) * 22e-6) = 3.5921e-4 N.
   EXPECT_NEAR(sinteringForce(c, rstar, a), 3.5921e-4, 1e-3 * 3.5921e-4);
 }
@@ -73,8 +77,8 @@ TEST(Forces, NormalLawByHand) {
 TEST(Forces, ZeroOverlapIsFiniteAndUndamped) {
   const Coefficients c = makeCoefficients(copper(), 1323.15);
   const double a = neckRadius(c, 22e-6, 0.0);
-  EXPECT_EQ(normalDashpot(c, a), 0.0);
-  EXPECT_EQ(tangentialDashpot(c, 22e-6, a), 0.0);
+  EXPECT_EQ(normalDashpot(c, a * a), 0.0);
+  EXPECT_EQ(tangentialDashpot(c, 22e-6, a * a), 0.0);
   EXPECT_NEAR(sinteringForce(c, 22e-6, a), kPi * 1.72 * 2.830513 * 22e-6, 1e-9);
   EXPECT_DOUBLE_EQ(implicitFactor(0.0, 1.0, 1.0), 1.0);
 }
@@ -217,8 +221,8 @@ TEST(StepAveragedDashpot, GivesTheExactPairApproachOverAnyStep) {
   // Small steps: the dashpot of the start of the step, to first order in the relative neck change.
   const double h = 0.05 * rstar, a = neckRadius(c, rstar, h);
   const double small = stepAveragedNormalDashpot(c, rstar, h, 1e-3);
-  EXPECT_NEAR(small / normalDashpot(c, a), 1.0, 1e-6);
-  EXPECT_GT(small, normalDashpot(c, a)); // the rate falls as the neck grows
+  EXPECT_NEAR(small / normalDashpot(c, a * a), 1.0, 1e-6);
+  EXPECT_GT(small, normalDashpot(c, a * a)); // the rate falls as the neck grows
 }
 
 } // namespace

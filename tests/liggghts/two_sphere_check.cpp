@@ -147,10 +147,10 @@ int main(int argc, char **argv) {
   auto rateAt = [&](double h, double temperature) {
     const Coefficients ct = makeCoefficients(copper, temperature);
     const double a = neckRadius(ct, rstar, h);
-    return sinteringForce(ct, rstar, a) / normalDashpot(ct, a);
+    return sinteringForce(ct, rstar, a) / normalDashpot(ct, a * a);
   };
   auto rate = [&](double h) { return rateAt(h, t0); };
-  const double inertial_delay = 2.0 * meff / normalDashpot(c, neckRadius(c, rstar, h0));
+  const double inertial_delay = 2.0 * meff / normalDashpot(c, neckRadiusSquared(c, rstar, h0));
 
   const std::vector<Row> rows = readCsv(csv);
   if (rows.size() < opt["min-rows"]) {
@@ -164,7 +164,8 @@ int main(int argc, char **argv) {
                       [&](double h) {
                         const double a = neckRadius(c, rstar, h);
                         const double lever = 0.5 * (r1 + r2 - h);
-                        return tangentialDashpot(c, rstar, a) * slidingMobility(mass1, r1, mass2, r2, lever);
+                        return tangentialDashpot(c, rstar, a * a) *
+                               slidingMobility(mass1, r1, mass2, r2, lever);
                       })
                ? 0
                : 1;
