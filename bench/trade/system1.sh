@@ -14,8 +14,8 @@ quick=0
 for arg in "$@"; do
   case $arg in --quick) quick=1 ;; *) out=$arg ;; esac
 done
-exe=${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}
-post=${SINTER_POST:-$root/build/bin/sinter-post}
+exe=$(realpath -e "${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}") || exit 1
+post=$(realpath -e "${SINTER_POST:-$root/build/bin/sinter-post}") || exit 1
 work=$out/system1
 mkdir -p "$work"
 # A private copy: the shared build directory may be rebuilt during a long run.
