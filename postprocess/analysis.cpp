@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace sinter {
 
@@ -59,17 +60,59 @@ std::vector<Pair> search(const Frame &frame, const Points &points, const Box *bo
 
 double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
+// Separation r_j - r_i of points in arrays, minimum image in periodic boxes (`box` not null).
+inline void separation(const Box *box, const double *x, const double *y, const double *z, std::uint32_t i,
+                       std::uint32_t j, double d[3]) {
+  d[0] = x[j] - x[i];
+  d[1] = y[j] - y[i];
+  d[2] = z[j] - z[i];
+  if (box != nullptr)
+    box->minimum_image(d[0], d[1], d[2]);
+}
+
 } // namespace
+
+std::optional<std::int64_t> IdIndex::assign(const std::vector<std::int64_t> &ids) {
+  table_.clear();
+  map_.clear();
+  const auto [lowest, highest] = std::minmax_element(ids.begin(), ids.end());
+  const bool dense =
+      !ids.empty() && static_cast<std::uint64_t>(*highest) - static_cast<std::uint64_t>(*lowest) <
+                          2 * static_cast<std::uint64_t>(ids.size());
+  if (dense) {
+    lowest_ = *lowest;
+    table_.assign(static_cast<std::size_t>(*highest - *lowest) + 1, kAbsent);
+  } else {
+    map_.reserve(ids.size());
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto position = static_cast<std::uint32_t>(k);
+    const bool fresh =
+        dense ? std::exchange(table_[static_cast<std::size_t>(ids[k] - lowest_)], position) == kAbsent
+              : map_.emplace(ids[k], position).second;
+    if (!fresh)
+      return ids[k];
+  }
+  return std::nullopt;
+}
+
+std::uint32_t IdIndex::find(std::int64_t id) const {
+  if (table_.empty()) {
+    const auto found = map_.find(id);
+    return found == map_.end() ? kAbsent : found->second;
+  }
+  // Unsigned: ids below lowest_ wrap around to large offsets.
+  const std::uint64_t offset = static_cast<std::uint64_t>(id) - static_cast<std::uint64_t>(lowest_);
+  return offset < table_.size() ? table_[offset] : kAbsent;
+}
 
 Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
     : options_(options), reference_(first) {
   const std::size_t n = first.size();
   if (n == 0)
     throw InputError(where(first) + ": the first frame has no particles");
-  index_of_id_.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!index_of_id_.emplace(first.id[i], static_cast<std::uint32_t>(i)).second)
-      throw InputError(where(first) + ": duplicate id " + std::to_string(first.id[i]));
+  if (const auto duplicate = index_of_id_.assign(first.id))
+    throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
   const Points points{first.x.data(), first.y.data(), first.z.data(), n};
   const Gyration initial = gyration(points);
@@ -85,15 +128,6 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
   }
   mean_distance0_ = pairs_.empty() ? 0 : sum / static_cast<double>(pairs_.size());
   volume0_ = volume(first, points);
-}
-
-void Analysis::separation(const Box *box, const double *x, const double *y, const double *z, std::uint32_t i,
-                          std::uint32_t j, double d[3]) const {
-  d[0] = x[j] - x[i];
-  d[1] = y[j] - y[i];
-  d[2] = z[j] - z[i];
-  if (box != nullptr)
-    box->minimum_image(d[0], d[1], d[2]);
 }
 
 double Analysis::volume(const Frame &frame, const Points &points) const {
@@ -126,14 +160,14 @@ void Analysis::gather(const Frame &frame) {
   slot_.assign(nref, kAbsent);
   std::vector<std::int64_t> unknown;
   for (std::size_t k = 0; k < frame.size(); ++k) {
-    const auto found = index_of_id_.find(frame.id[k]);
-    if (found == index_of_id_.end()) {
+    const std::uint32_t r = index_of_id_.find(frame.id[k]);
+    if (r == kAbsent) {
       unknown.push_back(frame.id[k]);
       continue;
     }
-    if (slot_[found->second] != kAbsent)
+    if (slot_[r] != kAbsent)
       throw InputError(where(frame) + ": duplicate id " + std::to_string(frame.id[k]));
-    slot_[found->second] = static_cast<std::uint32_t>(k);
+    slot_[r] = static_cast<std::uint32_t>(k);
   }
   std::vector<std::int64_t> missing;
   gx_.clear();
@@ -199,6 +233,7 @@ void Analysis::build_candidates(const Frame &frame, const Points &points, const 
   if (first_frame && radius <= options_.cutoff_factor * mean_radius_) {
     // The reference pairs (r < r_c, same positions, same order) hold every pair within a smaller radius.
     c.pairs.clear();
+    c.pairs.reserve(pairs_.size());
     for (const Pair &p : pairs_) {
       double d[3];
       separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);

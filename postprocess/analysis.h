@@ -6,6 +6,7 @@
 #include "volume.h"
 
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -53,6 +54,22 @@ struct StepTimes {
   double ids = 0, volume = 0, variance = 0, theta = 0, coordination = 0, fields = 0;
 };
 
+// The positions of ids in the first frame: a table over the range of the ids when they are dense
+// (LIGGGHTS numbers atoms 1..N), else a hash map.
+class IdIndex {
+public:
+  static constexpr std::uint32_t kAbsent = UINT32_MAX;
+
+  // Indexes ids[k] -> k; returns an id that occurs twice, if any.
+  std::optional<std::int64_t> assign(const std::vector<std::int64_t> &ids);
+  std::uint32_t find(std::int64_t id) const;
+
+private:
+  std::int64_t lowest_ = 0;
+  std::vector<std::uint32_t> table_; // position of id lowest_ + k, when dense
+  std::unordered_map<std::int64_t, std::uint32_t> map_;
+};
+
 class Analysis {
 public:
   // The first frame fixes the reference: ids, positions, mean radius, centre, neighbour pairs, volume.
@@ -67,7 +84,7 @@ public:
   std::size_t neighbour_searches() const { return neighbour_searches_; }
 
 private:
-  static constexpr std::uint32_t kAbsent = UINT32_MAX;
+  static constexpr std::uint32_t kAbsent = IdIndex::kAbsent;
 
   // Pairs that may overlap, kept from the frame they were searched in (see analysis.cpp).
   struct ContactCandidates {
@@ -83,13 +100,10 @@ private:
   bool candidates_still_cover(const Points &points, const Box *box, double contact_range) const;
   void build_candidates(const Frame &frame, const Points &points, const Box *box, double contact_range);
   double volume(const Frame &frame, const Points &points) const;
-  // Separation r_j - r_i of the current frame, minimum image in periodic boxes.
-  void separation(const Box *box, const double *x, const double *y, const double *z, std::uint32_t i,
-                  std::uint32_t j, double d[3]) const;
 
   AnalysisOptions options_;
   Frame reference_;
-  std::unordered_map<std::int64_t, std::uint32_t> index_of_id_;
+  IdIndex index_of_id_;
   double mean_radius_ = 0;
   double centre_[3] = {0, 0, 0};
   std::vector<Pair> pairs_;   // reference indices, r_ij < r_c in the first frame

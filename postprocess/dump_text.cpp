@@ -268,16 +268,16 @@ private:
           p = field_end(p, limit);
           break;
         case Field::Id:
-          p = field_end(p, limit);
-          ok = parse_integer(std::string_view(token, static_cast<std::size_t>(p - token)), f.id[row]);
+          p = scan_integer(token, f.id[row]);
+          ok = p != nullptr && at_field_end(p);
           break;
         case Field::Int:
-          p = field_end(p, limit);
-          ok = parse_integer(std::string_view(token, static_cast<std::size_t>(p - token)), f.integer[row]);
+          p = scan_integer(token, f.integer[row]);
+          ok = p != nullptr && at_field_end(p);
           break;
         case Field::Real:
         case Field::Positive:
-          p = scan_double(token, f.real[row]);
+          p = scan_double(token, limit, f.real[row]);
           ok = p != nullptr && at_field_end(p) && (f.kind == Field::Real || f.real[row] > 0);
           break;
         }
@@ -386,7 +386,7 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     }
     return result;
   };
-  reserve(0);
+  reserve(std::min(frame.size(), n)); // the storage of the last frame, without zeroing it again
 
   constexpr std::size_t kLinesPerThread = 4096;
   for (std::size_t i = 0; i < n;) {

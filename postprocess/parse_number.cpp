@@ -1,11 +1,8 @@
 #include "parse_number.h"
 
 #include <cmath>
-#include <string>
 
-namespace sinter {
-
-namespace detail {
+namespace sinter::detail {
 
 bool parse_double_fallback(const char *first, const char *last, bool negative, double &value) {
   // The syntax was checked by scan_double; the library rounds correctly. No sign here: from_chars
@@ -18,12 +15,4 @@ bool parse_double_fallback(const char *first, const char *last, bool negative, d
   return true;
 }
 
-} // namespace detail
-
-bool parse_double(std::string_view text, double &value) {
-  // scan_double needs a character after the number that cannot continue it.
-  const std::string terminated = std::string(text) + '\n';
-  return scan_double(terminated.data(), value) == terminated.data() + text.size();
-}
-
-} // namespace sinter
+} // namespace sinter::detail

@@ -418,6 +418,29 @@ TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
   EXPECT_EQ(a.coordination_mean, b.coordination_mean);
 }
 
+TEST(Ids, SparseAndNegativeIdsAreMappedLikeDenseOnes) {
+  // Ids 1..30 are looked up in a table, ids spread over a wide range (and below zero) in a hash map.
+  const Frame dense = lattice_frame(30, 2, 1, 2);
+  Frame sparse = dense;
+  for (auto &id : sparse.id)
+    id = id * 1000003 - 20000000;
+  Frame dense_moved = shrunk(dense, 0.99, dense.box->lo.data(), 1), sparse_moved = dense_moved;
+  sparse_moved.id = sparse.id;
+  std::reverse(sparse_moved.id.begin(), sparse_moved.id.end());
+  std::reverse(sparse_moved.x.begin(), sparse_moved.x.end());
+  std::reverse(sparse_moved.y.begin(), sparse_moved.y.end());
+  std::reverse(sparse_moved.z.begin(), sparse_moved.z.end());
+  Analysis a(dense, AnalysisOptions{}), b(sparse, AnalysisOptions{});
+  const FrameMetrics ma = analyse(a, dense_moved), mb = analyse(b, sparse_moved);
+  EXPECT_EQ(ma.variance, mb.variance);
+  EXPECT_EQ(ma.theta_mean_deg, mb.theta_mean_deg);
+  EXPECT_EQ(ma.coordination_mean, mb.coordination_mean);
+  Frame unknown = sparse_moved;
+  unknown.id[0] = -20000000 + 5; // inside the range of the ids, not one of them
+  EXPECT_EQ(error_of([&] { analyse(b, unknown); }),
+            ": step 1: 1 ids of the first frame are missing: 10000090 (--intersect drops them)");
+}
+
 TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
   Frame empty;
   empty.source = "e.dump";
