@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -153,6 +154,50 @@ TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
     EXPECT_EQ(f.x[k], expected) << kEdgeNumbers[k];
     EXPECT_EQ(f.z[k], expected) << kEdgeNumbers[k];
     EXPECT_EQ(std::signbit(f.y[k]), std::signbit(expected)) << kEdgeNumbers[k];
+  }
+}
+
+TEST(ParseNumber, IntegersAgreeWithFromChars) {
+  std::vector<std::string> texts = {"0",
+                                    "-0",
+                                    "007",
+                                    "-",
+                                    "+1",
+                                    "",
+                                    " 1",
+                                    "1 ",
+                                    "1e5",
+                                    "1.0",
+                                    "--1",
+                                    "2147483647",
+                                    "2147483648",
+                                    "-2147483648",
+                                    "-2147483649",
+                                    "9223372036854775807",
+                                    "9223372036854775808",
+                                    "-9223372036854775808",
+                                    "-9223372036854775809",
+                                    "99999999999999999999",
+                                    "000000000000000000000000000000000001",
+                                    "-0000000000000000000009223372036854775808"};
+  std::mt19937_64 rng(13);
+  for (int k = 0; k < 20000; ++k)
+    texts.push_back(std::to_string(static_cast<std::int64_t>(rng()) >> (k % 64)));
+  for (const std::string &text : texts) {
+    const char *end = text.data() + text.size();
+    std::int64_t wide = 0, wide_expected = 0;
+    const auto [wide_ptr, wide_ec] = std::from_chars(text.data(), end, wide_expected);
+    ASSERT_EQ(parse_integer(text, wide), wide_ec == std::errc() && wide_ptr == end && !text.empty()) << text;
+    if (parse_integer(text, wide)) {
+      EXPECT_EQ(wide, wide_expected) << text;
+    }
+    int narrow = 0, narrow_expected = 0;
+    const auto [narrow_ptr, narrow_ec] = std::from_chars(text.data(), end, narrow_expected);
+    ASSERT_EQ(parse_integer(text, narrow), narrow_ec == std::errc() && narrow_ptr == end && !text.empty())
+        << text;
+    if (parse_integer(text, narrow)) {
+      EXPECT_EQ(narrow, narrow_expected) << text;
+    }
   }
 }
 
