@@ -124,7 +124,13 @@ template <class Query> std::vector<Pair> collect_pairs(std::size_t n, unsigned t
   std::vector<std::vector<Pair>> parts(threads);
   const auto work = [&](unsigned t) {
     std::vector<Pair> found;
-    for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
+    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads,
+                      probe = begin + (end - begin) / 64;
+    for (std::size_t i = begin; i < end; ++i) {
+      // Room for all pairs of this thread, from those of its first queries and then some (the pages
+      // that stay unused are never touched): saves the copies of a vector that grows by doubling.
+      if (i == probe && probe > begin)
+        parts[t].reserve(parts[t].size() * (end - begin) / (probe - begin) * 3 / 2);
       const std::size_t count = query(static_cast<std::uint32_t>(i), found); // may resize `found`
       const auto end = found.begin() + static_cast<std::ptrdiff_t>(count);
       std::sort(found.begin(), end, [](const Pair &a, const Pair &b) { return a.j < b.j; });
