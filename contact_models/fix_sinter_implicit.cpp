@@ -110,7 +110,7 @@ void FixSinterImplicit::addWallContact(const WallContact &contact) {
     out << "fix sinter/implicit: the wall touching atom " << atom->tag[contact.i] << " moves (velocity "
         << v[0] << " " << v[1] << " " << v[2]
         << " m/s); the implicit solve takes walls at rest: stop the wall, or integrate with fix nve/sphere";
-    error->one(FLERR, out.str().c_str());
+    stopOnThisRank(lmp, out.str());
   }
   wall_contacts_.push_back(contact);
 }
@@ -262,7 +262,7 @@ void FixSinterImplicit::checkDisplacements(double dt) {
          "almost degenerate with eta > 0 in a loose packing), so its massless velocity is bounded only by "
          "the "
          "mass. Choose a smaller timestep, a larger massScaling (densities scaled accordingly), or eta = 0";
-  error->one(FLERR, out.str().c_str());
+  stopOnThisRank(lmp, out.str());
 }
 
 double FixSinterImplicit::compute_vector(int index) {

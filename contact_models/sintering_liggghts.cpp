@@ -1,6 +1,8 @@
 #include "sintering_liggghts.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "force.h"
 #include "input.h"
 #include "modify.h"
+#include "mpi.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
@@ -121,7 +124,7 @@ void Parameters::refresh() {
     if (!problem.empty()) {
       std::ostringstream out;
       out << "sintering: variable " << kTemperatureVariable << " at step " << update_step_ << ": " << problem;
-      error->one(FLERR, out.str().c_str());
+      stopOnThisRank(lmp, out.str());
     }
   }
   table_.setTemperature(temperature);
@@ -170,6 +173,18 @@ void ModelState::connect(const char *caller, bool tangential) {
   wall_sink = dynamic_cast<WallContactSink *>(implicit);
 }
 
+void stopOnThisRank(LAMMPS *lmp, const std::string &message) {
+  int rank = 0;
+  MPI_Comm_rank(lmp->world, &rank);
+  for (FILE *out : {lmp->screen, lmp->logfile})
+    if (out) {
+      std::fprintf(out, "ERROR on proc %d: %s\n", rank, message.c_str());
+      std::fflush(out);
+    }
+  MPI_Abort(lmp->world, 1);
+  std::abort(); // MPI_Abort does not return
+}
+
 void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall, double dashpot,
                            double dt, double mobility, double mass_scaling, double neck_ratio) {
   const double ratio = stabilityNumber(dashpot, dt, mobility);
@@ -182,7 +197,7 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
       << "). Stable here: massScaling >= " << mass_scaling * ratio / kExplicitStabilityLimit
       << " (the densities scaled accordingly) or timestep <= " << kExplicitStabilityLimit * mass / dashpot
       << " s; the neck keeps growing, so allow a margin, or use 'implicitDashpot on'";
-  lmp->error->one(FLERR, out.str().c_str());
+  stopOnThisRank(lmp, out.str());
 }
 
 void reportOverlapJump(LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall, double ratio,
@@ -195,7 +210,7 @@ void reportOverlapJump(LAMMPS *lmp, const char *who, int atom_i, int atom_j, boo
       << ": the time step jumps over the neck kinetics (a new contact, or too small a mass). Choose timestep "
          "<= "
       << dt * limit / ratio << " s, fix sinter/adapt for an adaptive time step, or a larger massScaling";
-  lmp->error->one(FLERR, out.str().c_str());
+  stopOnThisRank(lmp, out.str());
 }
 
 } // namespace liggghts

@@ -180,6 +180,11 @@ inline ContactGeometry contactGeometry(const Coefficients &c, bool wall, double 
   return {rstar, a2, std::sqrt(a2)};
 }
 
+// Stops the run from one rank with `message`, like error->one, but written to the screen and the log file
+// and flushed first: error->one of LIGGGHTS 3.8 writes to the screen only and aborts without flushing, so
+// with the output redirected to a file or a pipe (a batch job) its message would be lost.
+[[noreturn]] void stopOnThisRank(LAMMPS_NS::LAMMPS *lmp, const std::string &message);
+
 // Stops the run when the explicit dashpot of a contact (on the contact's share of mobility) is beyond
 // c dt / m = 2, with the values and the smallest stable mass scaling and largest time step.
 void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i, int atom_j, bool wall,

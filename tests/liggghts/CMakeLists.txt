@@ -95,6 +95,15 @@ add_test(NAME refuse.implicit_hertz_wall COMMAND ${EXPECT} ${WORK}/refuse_implic
          "solves the sintering law only. fix wall \\(wall/gran\\) must use model sintering"
          $<TARGET_FILE:liggghts-sinter> ${SPHERE_WALL} -var wall hertz)
 set_tests_properties(refuse.implicit_moving_wall refuse.implicit_hertz_wall PROPERTIES LABELS liggghts)
+# Runs stopped on one rank (a contact, a particle) keep their message with output in files, as in batch jobs.
+set(EXPECT_LOGGED ${CMAKE_CURRENT_SOURCE_DIR}/expect_error_logged.sh)
+add_test(NAME refuse.logged_explicit_below_limit COMMAND ${EXPECT_LOGGED} ${WORK}/refuse_logged_explicit
+         "ERROR on proc 0: sintering: explicit normal dashpot unstable at the contact of atom 1 with atom 2"
+         $<TARGET_FILE:liggghts-sinter> ${TWO_SPHERES} -var integrator explicit -var beta 1e14 -var dt 1 -var tend 1000)
+add_test(NAME refuse.logged_implicit_moving_wall COMMAND ${EXPECT_LOGGED} ${WORK}/refuse_logged_moving_wall
+         "ERROR on proc 0: fix sinter/implicit: the wall touching atom 1 moves"
+         $<TARGET_FILE:liggghts-sinter> ${SPHERE_WALL} -var wall moving)
+set_tests_properties(refuse.logged_explicit_below_limit refuse.logged_implicit_moving_wall PROPERTIES LABELS liggghts)
 refusal_test(explicit_below_limit "explicit normal dashpot unstable at the contact of atom 1 with atom 2: c dt / m = [0-9.e+]+ > 2 .*Stable here: massScaling >= [0-9.e+]+ .* or timestep <= [0-9.e+-]+ s"
              -var integrator explicit -var beta 1e14 -var dt 1 -var tend 1000)
 refusal_test(explicit_sliding "explicit tangential dashpot unstable .*massScaling = 1e\\+15"
