@@ -257,11 +257,11 @@ void FixSinterImplicit::checkDisplacements(double dt) {
   std::ostringstream out;
   out << "fix sinter/implicit: atom " << atom->tag[worst] << " would move by " << largest
       << " radii in one step (dt = " << dt << " s), more than maxDisplacement = " << max_displacement_
-      << ": the contacts hardly resist this motion (a nearly free mechanism, e.g. no-slip constraints that "
-         "are "
-         "almost degenerate with eta > 0 in a loose packing), so its massless velocity is bounded only by "
-         "the "
-         "mass. Choose a smaller timestep, a larger massScaling (densities scaled accordingly), or eta = 0";
+      << ". Either the step is long for the sintering kinetics here (young necks grow fast;"
+      << " fix sinter/adapt keeps the displacement per step bounded), or the contacts hardly resist this"
+      << " motion (a nearly free mechanism, e.g. no-slip constraints that are almost degenerate with eta > 0"
+      << " in a loose packing), so that its massless velocity is bounded only by the mass. Choose a smaller"
+      << " timestep or fix sinter/adapt, a larger massScaling (densities scaled accordingly), or eta = 0";
   stopOnThisRank(lmp, out.str());
 }
 
