@@ -2,21 +2,23 @@
 # sinter-post benchmark (not a test): time per frame of reading + parsing and of each analysis step,
 # next to plain reading of the same file (cat FILE > /dev/null), for a synthetic 10^6-particle series.
 #
-#   bench/postprocess/run.sh [-b BUILD_DIR] [-n PARTICLES] [-f FRAMES] [-r REPETITIONS] [-w WORK_DIR]
+#   bench/postprocess/run.sh [-b BUILD_DIR] [-n PARTICLES] [-f FRAMES] [-r REPETITIONS] [-w WORK_DIR] [-t THREADS]
 #
-# Defaults: build, 1000000 particles, 4 frames, 5 repetitions, work dir /tmp/sinter-post-bench. The series
-# (LIGGGHTS-like columns id type x y z ix iy iz vx vy vz fx fy fz radius, 6 significant digits, ~130 MB
-# per frame; each frame shrunk by 1 % and jittered) is written once by sinter-post-gen and kept. Reports
-# medians over the repetitions of sinter-post --timing: the first frame (which also finds the reference
-# pairs and the first contact candidates) and the mean of the later frames. The file stays in the page
-# cache, so `cat` measures memory bandwidth, not the disk.
+# Defaults: build, 1000000 particles, 4 frames, 5 repetitions, work dir /tmp/sinter-post-bench, threads:
+# sinter-post's default (all cores). The series (LIGGGHTS-like columns id type x y z ix iy iz vx vy vz fx
+# fy fz radius, 6 significant digits, ~130 MB per frame; each frame shrunk by 1 % and jittered) is written
+# once by sinter-post-gen and kept. Reports medians over the repetitions of sinter-post --timing: the first
+# frame (which also finds the reference pairs and the first contact candidates) and the mean of the later
+# frames, and the load average before and after. The file stays in the page cache, so `cat` measures
+# memory bandwidth, not the disk.
 set -euo pipefail
 
-build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench
-while getopts "b:n:f:r:w:" opt; do
+build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=()
+while getopts "b:n:f:r:w:t:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) particles=$OPTARG ;; f) frames=$OPTARG ;; r) reps=$OPTARG ;; w) work=$OPTARG ;;
-    *) sed -n '2,12s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    t) threads=(--threads "$OPTARG") ;;
+    *) sed -n '2,13s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
   esac
 done
 post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
@@ -32,10 +34,11 @@ steps=("read+parse" "reference pairs" "map ids" "volume" "variance" "theta" "coo
 declare -A first later
 cat_samples=""
 cat "$dump" > /dev/null # into the page cache
+load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 for ((r = 0; r < reps; ++r)); do
   t0=$(date +%s.%N); cat "$dump" > /dev/null; t1=$(date +%s.%N)
   cat_samples+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
-  "$post" "$dump" --timing --csv "$work/out.csv" 2> "$work/timing.txt"
+  "$post" "$dump" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt"
   for step in "${steps[@]}"; do
     read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt")
     first[$step]+="$a " later[$step]+="$b "
@@ -43,18 +46,20 @@ for ((r = 0; r < reps; ++r)); do
 done
 
 cat_time=$(median <<< "$cat_samples")
-printf 'sinter-post benchmark: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s\n' \
-  "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf 'sinter-post benchmark: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s -> %s\n' \
+  "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$load_start" "$(cut -d' ' -f1-3 /proc/loadavg)"
 printf '  %-26s %12s %14s %10s\n' "seconds per frame" "first frame" "later frames" "MB/s"
 printf '  %-26s %12s %14.4f %10.0f\n' "cat FILE > /dev/null" "" "$cat_time" \
   "$(awk -v m="$per_frame_mb" -v t="$cat_time" 'BEGIN {print m / t}')"
 for step in "${steps[@]}"; do
   f=$(median <<< "${first[$step]}") l=$(median <<< "${later[$step]}")
   mbs=""
-  [[ $step == read+parse ]] && mbs=$(awk -v m="$per_frame_mb" -v t="$l" 'BEGIN {printf "%.0f", m / t}') parse=$l
-  [[ $step == analysis* ]] && analysis=$l
+  [[ $step == read+parse ]] && mbs=$(awk -v m="$per_frame_mb" -v t="$l" 'BEGIN {printf "%.0f", m / t}') parse=$l parse1=$f
+  [[ $step == "reference pairs" ]] && reference1=$f
+  [[ $step == analysis* ]] && analysis=$l analysis1=$f
   printf '  %-26s %12.4f %14.4f %10s\n' "$step" "$f" "$l" "$mbs"
 done
-awk -v c="$cat_time" -v p="$parse" -v a="$analysis" 'BEGIN {
+awk -v c="$cat_time" -v p="$parse" -v a="$analysis" -v p1="$parse1" -v r1="$reference1" -v a1="$analysis1" 'BEGIN {
   printf "  later frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", c / p
-  printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p }'
+  printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p
+  printf "  first frame: (reference pairs + analysis) / parse time = %.3f (goal <= 1)\n", (r1 + a1) / p1 }'

@@ -361,15 +361,51 @@ TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
   };
   replace_line(90010, "1 1 0 0 0 0 0 0 bad");
   replace_line(70010, "1 1 0 0 0 0 0 0 -2");
-  for (const bool streamed : {false, true})
-    for (unsigned threads : {1u, 2u, 3u}) {
-      EXPECT_EQ(error_of([&] {
-                  TextDumpReader reader(memory_source(text, streamed), "mem", threads);
-                  Frame g;
-                  reader.next(g);
-                }),
-                "mem:70010: bad value '-2' in column 9: '1 1 0 0 0 0 0 0 -2'")
-          << threads << " threads, streamed " << streamed;
+  // The same error with every split and both ways of reading.
+  const auto expect_error = [&](const std::string &message) {
+    for (const bool streamed : {false, true})
+      for (unsigned threads : {1u, 2u, 3u})
+        EXPECT_EQ(error_of([&] {
+                    TextDumpReader reader(memory_source(text, streamed), "mem", threads);
+                    Frame g;
+                    reader.next(g);
+                  }),
+                  message)
+            << threads << " threads, streamed " << streamed;
+  };
+  expect_error("mem:70010: bad value '-2' in column 9: '1 1 0 0 0 0 0 0 -2'");
+  // One more in the first part of every split: it wins over the later parts.
+  replace_line(20010, "1 1 0 0 0 0 0 0 1 1");
+  expect_error("mem:20010: more than 9 columns: '1 1 0 0 0 0 0 0 1 1'");
+}
+
+TEST(TextReader, SplitsFramesWhoseFirstAtomLineIsFarLongerOrShorterThanTheRest) {
+  // The parts of the threads are estimated from the first atom line: far too long (then the parts after
+  // the frame's end read nothing) or far too short (the last part reads the rest).
+  Frame f = lattice_frame(50000, 2, 1, 8);
+  const std::vector<std::string> columns = {"id", "type", "x", "y", "z", "radius"};
+  const std::string plain = dump_text({f}, columns);
+  const std::size_t first_atom = plain.find('\n', plain.find("ITEM: ATOMS")) + 1;
+  const std::size_t first_end = plain.find('\n', first_atom);
+  std::string long_first = plain, short_rest = plain.substr(0, first_end);
+  long_first.insert(first_end, std::string(20000, ' '));
+  for (std::size_t at = first_end; at != std::string::npos;) { // later lines end in 40 tabs
+    const std::size_t next = plain.find('\n', at + 1);
+    short_rest += plain.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    if (next != std::string::npos)
+      short_rest += std::string(40, '\t');
+    at = next;
+  }
+  for (const std::string *text : {&long_first, &short_rest})
+    for (unsigned threads : {2u, 3u}) {
+      const std::string two_frames = *text + *text; // outlives the reader's view of it
+      TextDumpReader reader(memory_source(two_frames), "mem", threads);
+      Frame g;
+      for (int k = 0; k < 2; ++k) {
+        ASSERT_TRUE(reader.next(g));
+        expect_same_particles(g, f, 0);
+      }
+      EXPECT_FALSE(reader.next(g));
     }
 }
 
