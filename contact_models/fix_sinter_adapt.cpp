@@ -73,7 +73,7 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   extvector = 0;
 }
 
-int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP; }
+int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP | FixConst::PRE_FORCE; }
 
 void FixSinterAdapt::init() {
   if (!force->pair_match("gran", 0))
@@ -86,20 +86,28 @@ double FixSinterAdapt::largestNeckRate() {
   const double *radius = atom->radius;
   const int *type = atom->type;
   double largest = 0.0;
-  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double rsq, double radsum) {
-    const double r = std::sqrt(rsq);
-    const ContactGeometry g =
-        contactGeometry(parameters_.at(type[i], type[j]), false, radius[i], radius[j], radsum - r);
+  // vn: the approach rate -dh/dt of a contact of R* and neck a.
+  auto consider = [&](const ContactGeometry &g, double vn) {
     // Necks below the floor are left to the integrator (fix sinter/implicit steps over their formation
     // with the exact pair solution; the models' maxOverlapChange guards the others).
     if (g.neck_radius < neck_floor_ * g.equivalent_radius)
       return;
+    // da/dt = R* (dh/dt) / a with dh/dt = -vn, relative to the neck.
+    largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / g.neck_radius_squared);
+  };
+  forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double rsq, double radsum) {
+    const double r = std::sqrt(rsq);
     double vn = 0.0;
     for (int k = 0; k < 3; ++k)
       vn += (v[i][k] - v[j][k]) * delta[k] / r;
-    // da/dt = R* (dh/dt) / a with dh/dt = -vn, relative to the neck.
-    largest = std::max(largest, g.equivalent_radius * std::fabs(vn) / (g.neck_radius * g.neck_radius));
+    consider(contactGeometry(parameters_.at(type[i], type[j]), false, radius[i], radius[j], radsum - r), vn);
   });
+  for (const WallContact &w : wall_contacts_) {
+    double vn = 0.0;
+    for (int k = 0; k < 3; ++k)
+      vn += (v[w.i][k] - w.wall_velocity[k]) * w.normal[k];
+    consider(contactGeometry(parameters_.at(type[w.i], w.wall_type), true, radius[w.i], 0.0, w.overlap), vn);
+  }
   double global = 0.0;
   MPI_Allreduce(&largest, &global, 1, MPI_DOUBLE, MPI_MAX, world);
   return global;

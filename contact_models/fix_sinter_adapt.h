@@ -6,12 +6,15 @@
 // [DTMIN, DTMAX]. Necks smaller than F R* (default F = 0.05) do not limit dt: their relative growth
 // diverges as they form, fix sinter/implicit steps over their formation with the exact pair solution,
 // and the models' maxOverlapChange check guards the other integrators. dt also keeps the largest
-// displacement of a particle per step below D radii (default 0.01). With `until T` the steps also
+// displacement of a particle per step below D radii (default 0.01). Wall contacts (fix wall/gran model
+// sintering, handed over by the wall models) count like pair contacts. With `until T` the steps also
 // end exactly at the simulated time T (s), and take DTMIN after it.
 // Global vector for thermo output: [1] dt, [2] largest relative neck change of the last step,
 // [3] simulated time.
 #ifndef FIX_SINTER_ADAPT_H
 #define FIX_SINTER_ADAPT_H
+
+#include <vector>
 
 #include "fix.h"
 #include "sintering_liggghts.h"
@@ -19,11 +22,14 @@
 namespace sintering {
 namespace liggghts {
 
-class FixSinterAdapt : public LAMMPS_NS::Fix {
+class FixSinterAdapt : public LAMMPS_NS::Fix, public WallContactSink {
 public:
   FixSinterAdapt(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
   int setmask() override;
   void init() override;
+  void setup_pre_force(int) override { wall_contacts_.clear(); }
+  void pre_force(int) override { wall_contacts_.clear(); }
+  void addWallContact(const WallContact &contact) override { wall_contacts_.push_back(contact); }
   void end_of_step() override;
   double compute_vector(int index) override;
 
@@ -32,6 +38,7 @@ private:
   double largestSpeedPerRadius();
 
   Parameters parameters_;
+  std::vector<WallContact> wall_contacts_; // of the last force pass
   double neck_change_ = 0.0;
   double dt_min_ = 0.0;
   double dt_max_ = 0.0;

@@ -69,15 +69,16 @@ public:
                                   overlapChangeRatio(overlap_rate, dt, sidata.deltan, g.equivalent_radius),
                                   state_.max_overlap_change, sidata.deltan, g.equivalent_radius, dt);
 
-    if (wall_ && state_.wall_sink)
-      state_.wall_sink->addWallContact({sidata.i,
-                                        sidata.jtype,
-                                        {sidata.en[0], sidata.en[1], sidata.en[2]},
-                                        sidata.r,
-                                        sidata.deltan,
-                                        sidata.area_ratio,
-                                        {sidata.v_j[0], sidata.v_j[1], sidata.v_j[2]},
-                                        tangential_});
+    if (wall_)
+      for (liggghts::WallContactSink *sink : state_.wall_sinks)
+        sink->addWallContact({sidata.i,
+                              sidata.jtype,
+                              {sidata.en[0], sidata.en[1], sidata.en[2]},
+                              sidata.r,
+                              sidata.deltan,
+                              sidata.area_ratio,
+                              {sidata.v_j[0], sidata.v_j[1], sidata.v_j[2]},
+                              tangential_});
 
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
     for (int k = 0; k < 3; ++k) {

@@ -168,9 +168,11 @@ void ModelState::registerSettings(Settings &settings) {
 void ModelState::connect(const char *caller, bool tangential) {
   parameters.connect(caller, tangential);
   contacts.connect();
-  Fix *implicit = lmp_->modify->find_fix_style("sinter/implicit", 0);
-  drives_motion = implicit == nullptr;
-  wall_sink = dynamic_cast<WallContactSink *>(implicit);
+  drives_motion = lmp_->modify->find_fix_style("sinter/implicit", 0) == nullptr;
+  wall_sinks.clear();
+  for (int k = 0; k < lmp_->modify->nfix; ++k)
+    if (auto *sink = dynamic_cast<WallContactSink *>(lmp_->modify->fix[k]))
+      wall_sinks.push_back(sink);
 }
 
 void stopOnThisRank(LAMMPS *lmp, const std::string &message) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "atom.h"
 #include "fix_property_atom.h"
@@ -117,7 +118,8 @@ struct WallContact {
   bool tangential;         // the wall uses `tangential sintering`
 };
 
-// Receives the wall contacts of every force pass: fix sinter/implicit puts them into its solve.
+// Receives the wall contacts of every force pass: fix sinter/implicit puts them into its solve, fix
+// sinter/adapt lets their necks limit the time step.
 class WallContactSink {
 public:
   virtual void addWallContact(const WallContact &contact) = 0;
@@ -160,8 +162,8 @@ public:
   // False under fix sinter/implicit, which moves the particles itself (and checks its own steps):
   // the forces of the model then do not drive the motion and are not checked.
   bool drives_motion = true;
-  // fix sinter/implicit, when defined: the wall models hand it their contacts.
-  WallContactSink *wall_sink = nullptr;
+  // The fixes the wall models hand their contacts to (sinter/implicit, sinter/adapt).
+  std::vector<WallContactSink *> wall_sinks;
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;

@@ -69,6 +69,16 @@ add_test(NAME sphere_wall.primitive_quasistatic_no_averaging
                  ${CASES} ${WORK}/wall_quasistatic_no_averaging wall primitive "integrator" "sinter/implicit neckAveraging no"
                  radius1 30e-6 temperature 1223.15 beta 1 dt 20 eta 0.4 h0 0.02 tend 1e6)
 set_tests_properties(sphere_wall.primitive_quasistatic_no_averaging PROPERTIES LABELS liggghts)
+# fix sinter/adapt follows the neck of a wall contact (with either implicit integrator).
+foreach(pair "primitive;nve/sphere" "mesh;sinter/implicit neckAveraging no")
+  list(GET pair 0 wall)
+  list(GET pair 1 integrator)
+  add_test(NAME sphere_wall.${wall}_adaptive
+           COMMAND ${RUN} ${CMAKE_CURRENT_SOURCE_DIR}/in.sphere_wall $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:two_sphere_check>
+                   ${CASES} ${WORK}/wall_${wall}_adaptive wall ${wall} integrator ${integrator} timestepping adaptive
+                   neckChange 0.01 dtMin 1e-3 dtMax 1e4 radius1 22e-6 temperature 1323.15 beta 1e12 dt 0.1 h0 0.02 tend 1e6)
+  set_tests_properties(sphere_wall.${wall}_adaptive PROPERTIES LABELS liggghts)
+endforeach()
 two_sphere_test(explicit_equal_950C radius1 30e-6 radius2 30e-6 temperature 1223.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 4e5 integrator explicit)
 two_sphere_test(explicit_unequal_1050C radius1 20e-6 radius2 35e-6 temperature 1323.15 beta 1e19 dt 1 eta 0 h0 0.02 tend 2e5 integrator explicit)
 
