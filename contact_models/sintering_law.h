@@ -1,5 +1,5 @@
 // Grain-boundary-diffusion sintering law of Wang & Chen, Acta Mech. Sin. 28 (2012) 146,
-// Eqs. (2a)-(2c), with the conventions of docs/model.md:
+// Eqs. (2a)-(2c), with the conventions of the README (model page, "Description"):
 //   h   total overlap R1 + R2 - |x1 - x2| (> 0 overlapping)
 //   R*  = 2 R1 R2 / (R1 + R2)             (Sect. 2.2; R2 -> infinity for a wall: R* = 2 R1)
 //   a   = sqrt(2 R* h)                     (Coble neck, Eq. 2a), capped at R* sin(psi/2)
