@@ -71,7 +71,8 @@ private:
   std::size_t size_;
 };
 
-// The mapping of `path` when it is a regular file without the gzip magic bytes that can be mapped.
+// The mapping of `path` if it is a regular file that does not start with the gzip magic bytes and can
+// be mapped; null otherwise.
 std::unique_ptr<ByteSource> map_plain_file(const std::string &path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0)
