@@ -12,8 +12,10 @@
 #                                   of dt -> 0 in D(t) on System 1, bench/trade/system1.sh), except that the
 #                                   step is cut so that no particle moves more than 0.01 radii in one step
 #                                   (nearly free mechanisms: loose packings, eta = 0, some packings at the
-#                                   start); the run starts at DT/4096 and doubles the step up to DT; the
-#                                   solver's own refusal (maxDisplacement) is set to 0.25 radii
+#                                   start); the run starts at DT/4096 and doubles the step up to DT. The
+#                                   bound acts on the next step (it judges the last step's velocities), so a
+#                                   sudden event can move a particle further in one step: the solver's own
+#                                   refusal (maxDisplacement) is set to 1 radius; RUN/dt.csv logs every step
 #                          massive  inertia, integrated without numerical lag: fix sinter/implicit with
 #                                   beta = 1e19 for every case (one beta for all, as in the paper), fixed
 #                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
@@ -193,7 +195,7 @@ regime_args() { # REGIME R T
     if (reg == "massive") beta = 1e19
     if (reg == "massless") {
       beta = 1
-      extra = extra sprintf(" -var timestepping adaptive -var dtMax %.6g -var dtMin %.6g -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.01 -var maxDisplacement 0.25", dt, dt * 1e-8)
+      extra = extra sprintf(" -var timestepping adaptive -var dtMax %.6g -var dtMin %.6g -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.01 -var maxDisplacement 1", dt, dt * 1e-8)
       dt = dt / 4096
     }
     printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s -var maxOverlapChange %g%s\n", dt, beta, integ, maxs, ev, endDens, moc, extra
