@@ -5,27 +5,52 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <numeric>
 #include <optional>
 #include <thread>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace sinter {
 
 namespace {
 
-// The points of the search: the particles first, then the periodic images near the faces of the box.
+// The points of the search: the particles first (their own arrays when no direction is periodic, else
+// wrapped into the box), then the periodic images near the faces of the box.
 struct Cloud {
-  std::vector<double> xyz;          // 3 per point
-  std::vector<std::uint32_t> owner; // particle of each point
-  std::size_t kdtree_get_point_count() const { return owner.size(); }
-  double kdtree_get_pt(std::size_t k, std::size_t d) const { return xyz[3 * k + d]; }
+  Points points;                          // all of them
+  std::size_t particles = 0;              // the first ones, point k is particle k
+  std::vector<double> x, y, z;            // storage of the points in periodic boxes
+  std::vector<std::uint32_t> image_owner; // particle of each image
+
+  Cloud() = default;
+  Cloud(const Cloud &) = delete;
+  Cloud &operator=(const Cloud &) = delete;
+  Cloud(Cloud &&) = default;
+  Cloud &operator=(Cloud &&) = default;
+
+  std::uint32_t owner(std::size_t k) const {
+    return k < particles ? static_cast<std::uint32_t>(k) : image_owner[k - particles];
+  }
+  std::array<double, 3> point(std::size_t k) const { return {points.x[k], points.y[k], points.z[k]}; }
+  std::size_t kdtree_get_point_count() const { return points.n; }
+  double kdtree_get_pt(std::size_t k, std::size_t d) const {
+    return d == 0 ? points.x[k] : d == 1 ? points.y[k] : points.z[k];
+  }
   template <class BBox> bool kdtree_get_bbox(BBox &) const { return false; }
-  void add(std::uint32_t particle, double x, double y, double z) {
-    owner.push_back(particle);
-    xyz.insert(xyz.end(), {x, y, z});
+  void add(std::uint32_t particle, const double r[3]) {
+    if (x.size() >= particles)
+      image_owner.push_back(particle);
+    x.push_back(r[0]);
+    y.push_back(r[1]);
+    z.push_back(r[2]);
   }
 };
 
@@ -38,15 +63,15 @@ public:
   using DistanceType = double;
   using IndexType = std::uint32_t;
 
-  PairCollector(const Cloud &cloud, double radius2, std::uint32_t query, std::vector<Pair> &out)
+  PairCollector(const Cloud &cloud, double radius2, std::uint32_t query, std::vector<std::uint32_t> &out)
       : cloud_(cloud), radius2_(radius2), query_(query), out_(out) {}
   std::size_t size() const { return 0; }
   bool full() const { return true; }
   double worstDist() const { return radius2_; }
   bool addPoint(double distance2, std::uint32_t index) {
-    const std::uint32_t j = cloud_.owner[index];
+    const std::uint32_t j = cloud_.owner(index);
     if (distance2 < radius2_ && j > query_)
-      out_.push_back({query_, j});
+      out_.push_back(j);
     return true;
   }
 
@@ -54,18 +79,16 @@ private:
   const Cloud &cloud_;
   double radius2_;
   std::uint32_t query_;
-  std::vector<Pair> &out_;
+  std::vector<std::uint32_t> &out_;
 };
 
 // Wraps the particles into the box along periodic directions and adds the images lying within `cutoff`
 // of a periodic face.
 Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   Cloud cloud;
-  cloud.owner.reserve(p.n);
-  cloud.xyz.reserve(3 * p.n);
+  cloud.particles = p.n;
   if (box == nullptr || !box->any_periodic()) {
-    for (std::size_t i = 0; i < p.n; ++i)
-      cloud.add(static_cast<std::uint32_t>(i), p.x[i], p.y[i], p.z[i]);
+    cloud.points = p;
     return cloud;
   }
   const Box &b = *box;
@@ -82,6 +105,9 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
     out[1] = b.lo[1] + ly * s[1] + b.yz * s[2];
     out[2] = b.lo[2] + lz * s[2];
   };
+  cloud.x.reserve(p.n);
+  cloud.y.reserve(p.n);
+  cloud.z.reserve(p.n);
   std::vector<double> fractional(3 * p.n);
   for (std::size_t i = 0; i < p.n; ++i) {
     double *s = &fractional[3 * i];
@@ -93,7 +119,7 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
         s[d] -= std::floor(s[d]);
     double r[3];
     to_cartesian(s, r);
-    cloud.add(static_cast<std::uint32_t>(i), r[0], r[1], r[2]);
+    cloud.add(static_cast<std::uint32_t>(i), r);
   }
   for (std::size_t i = 0; i < p.n; ++i) {
     const double *s = &fractional[3 * i];
@@ -109,32 +135,35 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
       if (keep) {
         double r[3];
         to_cartesian(image, r);
-        cloud.add(static_cast<std::uint32_t>(i), r[0], r[1], r[2]);
+        cloud.add(static_cast<std::uint32_t>(i), r);
       }
     }
   }
+  cloud.points = {cloud.x.data(), cloud.y.data(), cloud.z.data(), cloud.x.size()};
   return cloud;
 }
 
-// Runs query(i, found) for every particle i on `threads` threads; a call leaves the pairs (i, j > i) of
-// particle i at the front of `found` (a buffer of each thread) and returns their number. Returns all
-// pairs, sorted by i and then j.
+// Runs query(i, found) for every particle i on `threads` threads; a call leaves the particles j > i
+// paired with particle i at the front of `found` (a buffer of each thread) and returns their number.
+// Returns all pairs, sorted by i and then j.
 template <class Query> std::vector<Pair> collect_pairs(std::size_t n, unsigned threads, const Query &query) {
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n / 4096 + 1)));
   std::vector<std::vector<Pair>> parts(threads);
   const auto work = [&](unsigned t) {
-    std::vector<Pair> found;
+    std::vector<std::uint32_t> found;
     const std::size_t begin = n * t / threads, end = n * (t + 1) / threads,
                       probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end; ++i) {
-      // Room for all pairs of this thread, from those of its first queries and then some (the pages
-      // that stay unused are never touched): saves the copies of a vector that grows by doubling.
+      // Room for the pairs of this thread (and for thread 0, which returns its part, those of all), from
+      // the pairs of its first queries and then some (pages that stay unused are never touched): saves
+      // the copies of a vector that grows by doubling.
       if (i == probe && probe > begin)
-        parts[t].reserve(parts[t].size() * (end - begin) / (probe - begin) * 3 / 2);
+        parts[t].reserve(parts[t].size() * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
       const std::size_t count = query(static_cast<std::uint32_t>(i), found); // may resize `found`
-      const auto end = found.begin() + static_cast<std::ptrdiff_t>(count);
-      std::sort(found.begin(), end, [](const Pair &a, const Pair &b) { return a.j < b.j; });
-      parts[t].insert(parts[t].end(), found.begin(), end);
+      const auto last = found.begin() + static_cast<std::ptrdiff_t>(count);
+      std::sort(found.begin(), last);
+      for (auto j = found.begin(); j != last; ++j)
+        parts[t].push_back({static_cast<std::uint32_t>(i), *j});
     }
   };
   std::vector<std::thread> pool;
@@ -147,6 +176,87 @@ template <class Query> std::vector<Pair> collect_pairs(std::size_t n, unsigned t
   for (unsigned t = 1; t < threads; ++t)
     pairs.insert(pairs.end(), parts[t].begin(), parts[t].end());
   return pairs;
+}
+
+// The particles owner[k], k in [begin[r], end[r]) of the `rows` ranges, above `query` whose points lie
+// within sqrt(radius2) of q: written to the front of `out` (room for all candidates + 3), returns their
+// number. Points may be read up to 3 beyond each range. The squared distance is computed as nanoflann's
+// L2_Simple_Adaptor does, (0 + dx^2 + dy^2) + dz^2 without fused multiply-adds, so both find the same pairs.
+struct Candidates {
+  const double *x, *y, *z;
+  const std::uint32_t *owner;
+};
+std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t query, double radius2,
+                        const std::uint32_t *begin, const std::uint32_t *end, int rows, std::uint32_t *out) {
+  std::size_t hits = 0;
+  for (int r = 0; r < rows; ++r)
+    for (std::uint32_t k = begin[r]; k < end[r]; ++k) {
+      // Every candidate is written, the hits are kept: no unpredictable branch.
+      const double dx = q[0] - c.x[k], dy = q[1] - c.y[k], dz = q[2] - c.z[k];
+      out[hits] = c.owner[k];
+      hits += (dx * dx + dy * dy + dz * dz < radius2) & (c.owner[k] > query);
+    }
+  return hits;
+}
+
+#if defined(__x86_64__)
+// near_scalar 4 candidates at a time: the mask of the hits selects a shuffle that packs their particles
+// to the front of 4 lanes, all 4 are stored and the hits counted.
+[[gnu::target("avx2,popcnt")]] std::size_t near_avx2(const Candidates &c, const double *q,
+                                                     std::uint32_t query, double radius2,
+                                                     const std::uint32_t *begin, const std::uint32_t *end,
+                                                     int rows, std::uint32_t *out) {
+  static constexpr auto kPack = [] {
+    std::array<std::array<std::uint8_t, 16>, 16> pack{};
+    for (unsigned mask = 0; mask < 16; ++mask) {
+      unsigned lane = 0;
+      for (unsigned k = 0; k < 4; ++k)
+        if (mask >> k & 1) {
+          for (unsigned byte = 0; byte < 4; ++byte)
+            pack[mask][4 * lane + byte] = static_cast<std::uint8_t>(4 * k + byte);
+          ++lane;
+        }
+    }
+    return pack;
+  }();
+  const __m256d qx = _mm256_set1_pd(q[0]), qy = _mm256_set1_pd(q[1]), qz = _mm256_set1_pd(q[2]),
+                r2 = _mm256_set1_pd(radius2);
+  // Unsigned comparison j > query as a signed one, both shifted by 2^31.
+  const __m128i sign = _mm_set1_epi32(INT_MIN),
+                above = _mm_xor_si128(_mm_set1_epi32(static_cast<int>(query)), sign);
+  std::size_t hits = 0;
+  for (int r = 0; r < rows; ++r)
+    for (std::uint32_t k = begin[r]; k < end[r]; k += 4) {
+      const __m256d dx = _mm256_sub_pd(qx, _mm256_loadu_pd(c.x + k)),
+                    dy = _mm256_sub_pd(qy, _mm256_loadu_pd(c.y + k)),
+                    dz = _mm256_sub_pd(qz, _mm256_loadu_pd(c.z + k));
+      const __m256d d2 =
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+      const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i *>(c.owner + k));
+      const unsigned in_range = 15u >> (4 - std::min(4u, end[r] - k));
+      const unsigned mask = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(d2, r2, _CMP_LT_OQ))) &
+                            static_cast<unsigned>(_mm_movemask_ps(
+                                _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_xor_si128(j, sign), above)))) &
+                            in_range;
+      const __m128i packed =
+          _mm_shuffle_epi8(j, _mm_loadu_si128(reinterpret_cast<const __m128i *>(kPack[mask].data())));
+      _mm_storeu_si128(reinterpret_cast<__m128i *>(out + hits), packed);
+      hits += static_cast<std::size_t>(__builtin_popcount(mask));
+    }
+  return hits;
+}
+#endif
+
+using NearKernel = std::size_t (*)(const Candidates &, const double *, std::uint32_t, double,
+                                   const std::uint32_t *, const std::uint32_t *, int, std::uint32_t *);
+
+// near_avx2 where the processor has AVX2 and SINTER_POST_SCALAR is not set (the tests run both).
+NearKernel near_kernel() {
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2") && std::getenv("SINTER_POST_SCALAR") == nullptr)
+    return near_avx2;
+#endif
+  return near_scalar;
 }
 
 // The points of a cloud sorted into a uniform grid of cubic cells of edge cutoff / kSplit (a little
@@ -163,13 +273,15 @@ public:
     constexpr double kMargin = 1e-6;
     constexpr double kMaxCellsPerAxis = 1 << 21;
     Grid g;
-    const std::size_t count = cloud.owner.size();
-    double hi[3];
-    for (int d = 0; d < 3; ++d) {
-      g.lo_[d] = hi[d] = cloud.xyz[static_cast<std::size_t>(d)];
-      for (std::size_t k = 0; k < count; ++k) {
-        g.lo_[d] = std::min(g.lo_[d], cloud.xyz[3 * k + d]);
-        hi[d] = std::max(hi[d], cloud.xyz[3 * k + d]);
+    const Points &p = cloud.points;
+    const std::size_t count = p.n;
+    double hi[3] = {p.x[0], p.y[0], p.z[0]};
+    std::copy(hi, hi + 3, g.lo_);
+    for (std::size_t k = 0; k < count; ++k) {
+      const double r[3] = {p.x[k], p.y[k], p.z[k]};
+      for (int d = 0; d < 3; ++d) {
+        g.lo_[d] = r[d] < g.lo_[d] ? r[d] : g.lo_[d];
+        hi[d] = r[d] > hi[d] ? r[d] : hi[d];
       }
     }
     g.inverse_ = kSplit / (cutoff * (1 + kMargin));
@@ -183,33 +295,35 @@ public:
     }
     if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
       return std::nullopt;
-    // Counting sort of the points by cell.
+    // Counting sort of the points by cell: the counts summed up to the end of each cell, then the points
+    // placed from the back, which leaves the start of each cell.
     std::vector<std::uint32_t> cell(count);
     g.start_.assign(static_cast<std::size_t>(cells) + 1, 0);
     for (std::size_t k = 0; k < count; ++k) {
-      cell[k] = static_cast<std::uint32_t>(g.cell_of(&cloud.xyz[3 * k]));
-      ++g.start_[cell[k] + 1];
+      const double r[3] = {p.x[k], p.y[k], p.z[k]};
+      cell[k] = static_cast<std::uint32_t>(g.cell_of(r));
+      ++g.start_[cell[k]];
     }
     std::partial_sum(g.start_.begin(), g.start_.end(), g.start_.begin());
-    std::vector<std::uint32_t> next(g.start_.begin(), g.start_.end() - 1);
-    g.x_.resize(count);
-    g.y_.resize(count);
-    g.z_.resize(count);
-    g.owner_.resize(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::uint32_t slot = next[cell[k]]++;
-      g.x_[slot] = cloud.xyz[3 * k];
-      g.y_[slot] = cloud.xyz[3 * k + 1];
-      g.z_[slot] = cloud.xyz[3 * k + 2];
-      g.owner_[slot] = cloud.owner[k];
+    // 3 more for the reads of near_avx2 beyond the last range.
+    g.x_.resize(count + 3);
+    g.y_.resize(count + 3);
+    g.z_.resize(count + 3);
+    g.owner_.resize(count + 3);
+    for (std::size_t k = count; k-- > 0;) {
+      const std::uint32_t slot = --g.start_[cell[k]];
+      g.x_[slot] = p.x[k];
+      g.y_[slot] = p.y[k];
+      g.z_[slot] = p.z[k];
+      g.owner_[slot] = cloud.owner(k);
     }
     return g;
   }
 
-  // Puts (query, j) for every point within sqrt(radius2) of `q` whose particle j is above `query` at
-  // the front of `found`; returns their number. The squared distance is computed as nanoflann's
-  // L2_Simple_Adaptor does, so both find the same pairs.
-  std::size_t find(const double *q, std::uint32_t query, double radius2, std::vector<Pair> &found) const {
+  // Puts every particle j above `query` whose point lies within sqrt(radius2) of `q` at the front of
+  // `found`; returns their number.
+  std::size_t find(const double *q, std::uint32_t query, double radius2, NearKernel near,
+                   std::vector<std::uint32_t> &found) const {
     constexpr int kRows = (2 * kSplit + 1) * (2 * kSplit + 1);
     std::ptrdiff_t first[3], last[3];
     for (int d = 0; d < 3; ++d) {
@@ -228,17 +342,10 @@ public:
         end[rows] = start_[static_cast<std::size_t>(row + last[0] + 1)];
         candidates += end[rows] - begin[rows];
       }
-    if (found.size() < candidates)
-      found.resize(2 * candidates);
-    // Every candidate is written, the hits are kept: no unpredictable branch.
-    std::size_t hits = 0;
-    for (int r = 0; r < rows; ++r)
-      for (std::uint32_t k = begin[r]; k < end[r]; ++k) {
-        const double dx = q[0] - x_[k], dy = q[1] - y_[k], dz = q[2] - z_[k];
-        found[hits] = {query, owner_[k]};
-        hits += (dx * dx + dy * dy + dz * dz < radius2) & (owner_[k] > query);
-      }
-    return hits;
+    if (found.size() < candidates + 3)
+      found.resize(2 * candidates + 3);
+    return near({x_.data(), y_.data(), z_.data(), owner_.data()}, q, query, radius2, begin, end, rows,
+                found.data());
   }
 
 private:
@@ -267,15 +374,15 @@ std::vector<Pair> find_pairs(const Points &points, const Box *box, double cutoff
   const Cloud cloud = make_cloud(points, box, cutoff);
   const double radius2 = cutoff * cutoff;
   if (const std::optional<Grid> grid = Grid::make(cloud, cutoff))
-    return collect_pairs(points.n, threads, [&](std::uint32_t i, std::vector<Pair> &found) {
-      return grid->find(&cloud.xyz[3 * i], i, radius2, found);
+    return collect_pairs(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
+      return grid->find(cloud.point(i).data(), i, radius2, near, found);
     });
   const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32));
   const nanoflann::SearchParams params(32, 0, false);
-  return collect_pairs(points.n, threads, [&](std::uint32_t i, std::vector<Pair> &found) {
+  return collect_pairs(points.n, threads, [&](std::uint32_t i, std::vector<std::uint32_t> &found) {
     found.clear();
     PairCollector collector(cloud, radius2, i, found);
-    tree.findNeighbors(collector, &cloud.xyz[3 * i], params);
+    tree.findNeighbors(collector, cloud.point(i).data(), params);
     return found.size();
   });
 }
