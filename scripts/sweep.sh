@@ -262,22 +262,30 @@ for fig in $(printf '%s\n' "${figures[@]}" | sed 's/^fig6$/fig5/; s/^fig10$/fig9
     fi
     # figures with three packings per curve: also the mean over the packings at equal densification
     # (scripts/packing_mean.py): DIR/FIGURE/REGIME-mean.csv (first column the group), REGIME-mean/*.png,
-    # REGIME-mean/GROUP.csv and GROUP_sd.csv (standard deviation over the packings)
+    # REGIME-mean/GROUP.csv and GROUP_sd.csv (standard deviation over the packings). Runs that lost more
+    # than 1 % of their spheres (they left the box) are left out of the mean (listed in REGIME-mean/excluded.txt).
     case $fig in fig11|fig12|fig13) ;; *) continue ;; esac
     declare -A group_files=()
     groups=()
+    mkdir -p "$results/$fig/$reg-mean"
+    : > "$results/$fig/$reg-mean/excluded.txt"
     for curve in "${curves[@]}"; do
       label=${curve%%=*} group=$(sed -E 's/ ?(seed|packing) [0-9]+//' <<< "${curve%%=*}")
       [[ -n $group ]] || group=packings
       [[ -n ${group_files[$group]:-} ]] || groups+=("$group")
-      group_files[$group]+=" ${curve#*=}"
+      file=${curve#*=} lostfile=$(dirname "${curve#*=}")/lost.txt
+      if [[ -s $lostfile ]] && awk -v l="$(cat "$lostfile")" -F, 'NR == 2 { exit !(l > 0.01 * $3) }' "$file"; then
+        echo "$label: lost $(cat "$lostfile") spheres" >> "$results/$fig/$reg-mean/excluded.txt"
+        continue
+      fi
+      group_files[$group]+=" $file"
     done
     meandir=$results/$fig/$reg-mean mean_curves=()
     mkdir -p "$meandir"
     echo "label,step,time,n,densification,variance,theta_mean_deg,coordination_mean" > "$meandir.csv"
     for group in "${groups[@]}"; do
-      read -r -a files <<< "${group_files[$group]}"
-      ((${#files[@]} >= 2)) || continue
+      read -r -a files <<< "${group_files[$group]:-}"
+      ((${#files[@]} >= 1)) || continue
       gcsv=$meandir/${group// /_}.csv
       python3 "$root/scripts/packing_mean.py" "$gcsv" "${files[@]}" || { echo "sweep: packing_mean.py failed for $fig $reg $group"; continue; }
       awk -v l="$group (mean of ${#files[@]})" 'NR > 1 { print l "," $0 }' "$gcsv" >> "$meandir.csv"
