@@ -119,21 +119,35 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
   std::copy(initial.centre, initial.centre + 3, centre_);
   const Box *box = periodic_box(first);
   pairs_ = search(first, points, box, options.cutoff_factor * mean_radius_, options.threads);
+  // In a free compact the same pass keeps the first contact candidates (see build_candidates): the pairs
+  // within 2 R_max + skin at the reference positions, which hold every overlap of the first frame.
+  ContactCandidates &c = candidates_;
+  c.reach = 2 * *std::max_element(first.radius.begin(), first.radius.end()) + kSkin * mean_radius_;
+  c.built = box == nullptr && c.reach <= options.cutoff_factor * mean_radius_;
+  if (c.built) {
+    c.pairs.reserve(pairs_.size()); // pages beyond the candidates stay untouched
+    c.members.resize(n);
+    std::iota(c.members.begin(), c.members.end(), 0u);
+    c.gyration = initial;
+  }
   const double scale = options.raw_variance ? 1 : 1 / mean_radius_;
   double sum = 0;
   for (const Pair &p : pairs_) {
     double d[3];
     separation(box, first.x.data(), first.y.data(), first.z.data(), p.i, p.j, d);
-    sum += norm(d) * scale;
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    sum += std::sqrt(d2) * scale;
+    if (c.built && d2 < c.reach * c.reach)
+      c.pairs.push_back(p);
   }
   mean_distance0_ = pairs_.empty() ? 0 : sum / static_cast<double>(pairs_.size());
-  volume0_ = volume(first, points);
+  volume0_ = volume(first, points, initial);
 }
 
-double Analysis::volume(const Frame &frame, const Points &points) const {
+double Analysis::volume(const Frame &frame, const Points &points, const Gyration &now) const {
   switch (options_.volume) {
   case VolumeMethod::Gyration:
-    return std::sqrt(std::max(0.0, gyration(points).determinant));
+    return std::sqrt(std::max(0.0, now.determinant));
   case VolumeMethod::Hull:
     return hull_volume(points);
   case VolumeMethod::Box:
@@ -151,12 +165,12 @@ void Analysis::gather(const Frame &frame) {
     slot_.resize(nref);
     std::iota(slot_.begin(), slot_.end(), 0u);
     gathered_.assign(slot_.begin(), slot_.end());
-    gx_ = frame.x;
-    gy_ = frame.y;
-    gz_ = frame.z;
-    gr_ = frame.radius;
+    same_ids_ = true;
+    current_ = {frame.x.data(), frame.y.data(), frame.z.data(), nref};
+    radius_ = frame.radius.data();
     return;
   }
+  same_ids_ = false;
   slot_.assign(nref, kAbsent);
   std::vector<std::int64_t> unknown;
   for (std::size_t k = 0; k < frame.size(); ++k) {
@@ -187,6 +201,8 @@ void Analysis::gather(const Frame &frame) {
     gz_.push_back(frame.z[k]);
     gr_.push_back(frame.radius[k]);
   }
+  current_ = {gx_.data(), gy_.data(), gz_.data(), gathered_.size()};
+  radius_ = gr_.data();
   if (options_.intersect)
     return;
   if (!missing.empty())
@@ -205,19 +221,23 @@ void Analysis::gather(const Frame &frame) {
 // that bound is at least the contact range 2 R_max. s is taken from the gyration tensors, which makes
 // max|w| small for a uniformly shrinking compact; the bound holds for any s. Periodic boxes always rebuild
 // (the minimum image breaks the argument), as does any change of the analysed particle set.
-bool Analysis::candidates_still_cover(const Points &points, const Box *box, double contact_range) const {
+bool Analysis::candidates_still_cover(const Points &points, const Box *box, const Gyration &now,
+                                      double contact_range) const {
   const ContactCandidates &c = candidates_;
   if (!c.built || box != nullptr || c.members != gathered_)
     return false;
-  const Gyration now = gyration(points);
   const double s = now.determinant > 0 && c.gyration.determinant > 0
                        ? std::pow(now.determinant / c.gyration.determinant, 1.0 / 6)
                        : 1.0;
+  // Positions at the search: those of the reference when the list was built there.
+  const double *x = c.x.empty() ? reference_.x.data() : c.x.data(),
+               *y = c.y.empty() ? reference_.y.data() : c.y.data(),
+               *z = c.z.empty() ? reference_.z.data() : c.z.data();
   double max_w2 = 0;
   for (std::size_t k = 0; k < points.n; ++k) {
-    const double w[3] = {points.x[k] - now.centre[0] - s * (c.x[k] - c.gyration.centre[0]),
-                         points.y[k] - now.centre[1] - s * (c.y[k] - c.gyration.centre[1]),
-                         points.z[k] - now.centre[2] - s * (c.z[k] - c.gyration.centre[2])};
+    const double w[3] = {points.x[k] - now.centre[0] - s * (x[k] - c.gyration.centre[0]),
+                         points.y[k] - now.centre[1] - s * (y[k] - c.gyration.centre[1]),
+                         points.z[k] - now.centre[2] - s * (z[k] - c.gyration.centre[2])};
     max_w2 = std::max(max_w2, w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   }
   return s * c.reach - 2 * std::sqrt(max_w2) >= contact_range;
@@ -228,15 +248,17 @@ void Analysis::build_candidates(const Frame &frame, const Points &points, const 
   ContactCandidates &c = candidates_;
   c.reach = contact_range + kSkin * mean_radius_;
   const double radius = box != nullptr ? contact_range : c.reach;
-  const bool first_frame = gathered_.size() == reference_.size() && gx_ == reference_.x &&
-                           gy_ == reference_.y && gz_ == reference_.z;
+  const bool first_frame = gathered_.size() == reference_.size() &&
+                           std::equal(points.x, points.x + points.n, reference_.x.begin()) &&
+                           std::equal(points.y, points.y + points.n, reference_.y.begin()) &&
+                           std::equal(points.z, points.z + points.n, reference_.z.begin());
   if (first_frame && radius <= options_.cutoff_factor * mean_radius_) {
     // The reference pairs (r < r_c, same positions, same order) hold every pair within a smaller radius.
     c.pairs.clear();
     c.pairs.reserve(pairs_.size());
     for (const Pair &p : pairs_) {
       double d[3];
-      separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);
+      separation(box, points.x, points.y, points.z, p.i, p.j, d);
       if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < radius * radius)
         c.pairs.push_back(p);
     }
@@ -261,7 +283,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
   FrameMetrics m;
   m.step = frame.step;
   m.n = n;
-  const Points points{gx_.data(), gy_.data(), gz_.data(), n};
+  const Points &points = current_;
   const Box *box = periodic_box(frame);
   const Frame &ref = reference_;
   if (fields != nullptr) {
@@ -269,9 +291,12 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     fields->coordination.assign(n, 0);
   }
 
+  Gyration now; // of this frame, where the volume or the test of the contact candidates needs it
   {
     Stopwatch watch(times.volume);
-    const double v = volume(frame, points);
+    if (options_.volume == VolumeMethod::Gyration || box == nullptr)
+      now = gyration(points);
+    const double v = volume(frame, points, now);
     m.densification = v > 0 && volume0_ > 0 ? volume0_ / v - 1 : kNaN;
   }
 
@@ -283,27 +308,35 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     std::vector<int> pair_count(fields != nullptr ? n : 0, 0);
     double s1 = 0, s2 = 0; // sums of (d - shift) and its square, shift = first frame's mean
     std::size_t count = 0;
-    for (const Pair &p : pairs_) {
-      const std::uint32_t i = slot_[p.i], j = slot_[p.j];
-      if (i == kAbsent || j == kAbsent)
-        continue;
-      double d[3];
-      separation(box, gx_.data(), gy_.data(), gz_.data(), i, j, d);
-      const double distance = norm(d);
-      const double u = distance * scale - mean_distance0_;
-      s1 += u;
-      s2 += u * u;
-      ++count;
-      if (fields != nullptr) {
-        double d0[3];
-        separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), p.i, p.j, d0);
-        const double change = distance - norm(d0);
-        fields->distance_change[i] += change;
-        fields->distance_change[j] += change;
-        ++pair_count[i];
-        ++pair_count[j];
+    // Over the pairs, with the gathered index of a reference index from `slot` (no lookup when the ids
+    // are those of the reference).
+    const auto sum_pairs = [&](const auto &slot) {
+      for (const Pair &p : pairs_) {
+        const std::uint32_t i = slot(p.i), j = slot(p.j);
+        if (i == kAbsent || j == kAbsent)
+          continue;
+        double d[3];
+        separation(box, points.x, points.y, points.z, i, j, d);
+        const double distance = norm(d);
+        const double u = distance * scale - mean_distance0_;
+        s1 += u;
+        s2 += u * u;
+        ++count;
+        if (fields != nullptr) {
+          double d0[3];
+          separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), p.i, p.j, d0);
+          const double change = distance - norm(d0);
+          fields->distance_change[i] += change;
+          fields->distance_change[j] += change;
+          ++pair_count[i];
+          ++pair_count[j];
+        }
       }
-    }
+    };
+    if (same_ids_)
+      sum_pairs([](std::uint32_t r) { return r; });
+    else
+      sum_pairs([&](std::uint32_t r) { return slot_[r]; });
     const double c = static_cast<double>(count);
     m.variance = count > 0 ? std::max(0.0, (s2 - s1 * s1 / c) / c) : kNaN;
     for (std::size_t k = 0; k < pair_count.size(); ++k)
@@ -323,7 +356,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     std::size_t count = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t r = gathered_[k];
-      double d[3] = {gx_[k] - ref.x[r], gy_[k] - ref.y[r], gz_[k] - ref.z[r]};
+      double d[3] = {points.x[k] - ref.x[r], points.y[k] - ref.y[r], points.z[k] - ref.z[r]};
       if (wrapped != nullptr)
         wrapped->minimum_image(d[0], d[1], d[2]);
       const double v[3] = {centre_[0] - ref.x[r], centre_[1] - ref.y[r], centre_[2] - ref.z[r]};
@@ -345,14 +378,14 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
   {
     // Overlapping neighbours r_ij < R_i + R_j in this frame.
     Stopwatch watch(times.coordination);
-    const double max_radius = n > 0 ? *std::max_element(gr_.begin(), gr_.end()) : 0;
-    if (!candidates_still_cover(points, box, 2 * max_radius))
+    const double max_radius = n > 0 ? *std::max_element(radius_, radius_ + n) : 0;
+    if (!candidates_still_cover(points, box, now, 2 * max_radius))
       build_candidates(frame, points, box, 2 * max_radius);
     std::size_t contacts = 0;
     for (const Pair &p : candidates_.pairs) {
       double d[3];
-      separation(box, gx_.data(), gy_.data(), gz_.data(), p.i, p.j, d);
-      const double reach = gr_[p.i] + gr_[p.j];
+      separation(box, points.x, points.y, points.z, p.i, p.j, d);
+      const double reach = radius_[p.i] + radius_[p.j];
       if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach) {
         ++contacts;
         if (fields != nullptr) {
@@ -373,10 +406,10 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
       if (!ref.type.empty())
         fields->type[k] = ref.type[gathered_[k]];
     }
-    fields->x = gx_;
-    fields->y = gy_;
-    fields->z = gz_;
-    fields->radius = gr_;
+    fields->x.assign(points.x, points.x + n);
+    fields->y.assign(points.y, points.y + n);
+    fields->z.assign(points.z, points.z + n);
+    fields->radius.assign(radius_, radius_ + n);
   }
   return m;
 }

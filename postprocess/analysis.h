@@ -79,8 +79,8 @@ public:
 
   double mean_radius() const { return mean_radius_; }
   const std::vector<Pair> &pairs() const { return pairs_; }
-  // kd-tree searches for contact candidates so far (the list is reused while provably complete; the first
-  // frame takes it from the reference pairs).
+  // Searches for contact candidates so far (the list is reused while provably complete; the first list
+  // comes from the reference pairs).
   std::size_t neighbour_searches() const { return neighbour_searches_; }
 
 private:
@@ -92,14 +92,16 @@ private:
     double reach = 0;                   // search radius: contact range + skin
     std::vector<Pair> pairs;            // gathered indices
     std::vector<std::uint32_t> members; // gathered_ at the search
-    std::vector<double> x, y, z;        // positions at the search
+    std::vector<double> x, y, z;        // positions at the search (empty: those of the reference)
     Gyration gyration;                  // of those positions
   };
 
   void gather(const Frame &frame);
-  bool candidates_still_cover(const Points &points, const Box *box, double contact_range) const;
+  bool candidates_still_cover(const Points &points, const Box *box, const Gyration &now,
+                              double contact_range) const;
   void build_candidates(const Frame &frame, const Points &points, const Box *box, double contact_range);
-  double volume(const Frame &frame, const Points &points) const;
+  // `now`: the gyration of the points (read for VolumeMethod::Gyration).
+  double volume(const Frame &frame, const Points &points, const Gyration &now) const;
 
   AnalysisOptions options_;
   Frame reference_;
@@ -111,9 +113,12 @@ private:
   double volume0_ = 0;
 
   // The current frame restricted to reference particles, in reference order.
-  std::vector<std::uint32_t> slot_;     // reference index -> gathered index or kAbsent
-  std::vector<std::uint32_t> gathered_; // gathered index -> reference index
-  std::vector<double> gx_, gy_, gz_, gr_;
+  bool same_ids_ = false;                 // the frame holds the reference's ids in its order
+  std::vector<std::uint32_t> slot_;       // reference index -> gathered index or kAbsent
+  std::vector<std::uint32_t> gathered_;   // gathered index -> reference index
+  std::vector<double> gx_, gy_, gz_, gr_; // storage, when the frame's ids differ from the reference's
+  Points current_;                        // the gathered positions (the frame's own when the ids agree)
+  const double *radius_ = nullptr;        // and radii
 
   ContactCandidates candidates_;
   std::size_t neighbour_searches_ = 0;

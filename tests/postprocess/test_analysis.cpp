@@ -159,7 +159,8 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
   std::mt19937_64 rng(9);
   AnalysisOptions options;
   Analysis a(first, options);
-  // A slowly shrinking compact with small non-affine noise: one kd-tree search serves every frame.
+  // A slowly shrinking compact with small non-affine noise: the candidates that the constructor took
+  // from the reference pairs serve every frame, no search.
   for (int k = 0; k < 6; ++k) {
     Frame f = shrunk(first, std::pow(0.995, k), c.data(), k);
     std::normal_distribution<double> noise(0, 0.01);
@@ -167,18 +168,18 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
       f.x[i] += noise(rng), f.y[i] += noise(rng), f.z[i] += noise(rng);
     EXPECT_EQ(analyse(a, f).coordination_mean, brute_force_coordination(f)) << "frame " << k;
   }
-  EXPECT_EQ(a.neighbour_searches(), 1u);
+  EXPECT_EQ(a.neighbour_searches(), 0u);
   // Large non-affine moves (half a radius): the bound fails, the candidates are searched again.
   Frame shaken = first;
   std::normal_distribution<double> big(0, 0.5);
   for (std::size_t i = 0; i < shaken.size(); ++i)
     shaken.x[i] += big(rng), shaken.y[i] += big(rng), shaken.z[i] += big(rng);
   EXPECT_EQ(analyse(a, shaken).coordination_mean, brute_force_coordination(shaken));
-  EXPECT_EQ(a.neighbour_searches(), 2u);
+  EXPECT_EQ(a.neighbour_searches(), 1u);
   // Strong shrinking alone also exhausts the skin.
   const Frame squeezed = shrunk(shaken, 0.7, c.data(), 99);
   EXPECT_EQ(analyse(a, squeezed).coordination_mean, brute_force_coordination(squeezed));
-  EXPECT_EQ(a.neighbour_searches(), 3u);
+  EXPECT_EQ(a.neighbour_searches(), 2u);
   // The first frame takes its candidates from the reference pairs; periodic boxes search every later frame.
   first.box->periodic = {true, true, true};
   Analysis p(first, options);
