@@ -25,6 +25,9 @@ add_library(sinter_post_core STATIC
   parse_number.cpp series.cpp volume.cpp vtk_output.cpp)
 target_include_directories(sinter_post_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sinter_post_core PRIVATE ${SINTER_WARNINGS})
+# The loops of the atom-line parser start at cache-line boundaries: otherwise its speed depends on where
+# the linker happens to place it (the same object code parsed 15 % slower in one binary than in another).
+set_source_files_properties(dump_text.cpp PROPERTIES COMPILE_OPTIONS "-falign-functions=64;-falign-loops=64")
 target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB nanoflann::nanoflann
                                                Threads::Threads)
 
