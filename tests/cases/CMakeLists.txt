@@ -7,3 +7,10 @@ add_test(NAME cases_reduced_system1
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reduced_case.sh $<TARGET_FILE:liggghts-sinter>
           ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/reduced_system1 ${_post})
 set_tests_properties(cases_reduced_system1 PROPERTIES LABELS cases TIMEOUT 300)
+# The figure sweep in its small mode (massless regime with the adaptive step, mean over packings).
+if(TARGET sinter-post)
+  add_test(NAME cases_sweep_quick
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_quick.sh $<TARGET_FILE:liggghts-sinter> $<TARGET_FILE:sinter-post>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_quick)
+  set_tests_properties(cases_sweep_quick PROPERTIES LABELS cases TIMEOUT 300)
+endif()
