@@ -101,11 +101,27 @@ if [[ ${1:-} == --job ]]; then
   fi
   regime=$1 name=$2 packkey=$3; shift 3
   dir=$results/runs/$regime/$name
+  # A massless run that lost more than 1 % of its spheres (a fast event moved spheres far in one step before
+  # the displacement bound, which acts on the next step, cut it; they drift out of the box) is redone once with
+  # a 5x tighter bound (displacement 0.002); the first attempt is kept as NAME.coarse, the redone run has a
+  # file 'refined'.
+  refine=""
+  if [[ $regime == massless && -s $dir/summary.txt && ! -e $dir/refined && -s $dir/lost.txt ]] &&
+     awk -v l="$(cat "$dir/lost.txt")" '{ for (k = 1; k <= NF; k++) if ($k ~ /^atoms_start=/) n = substr($k, 13) }
+       END { exit !(l > 0.01 * n) }' "$dir/summary.txt"; then
+    refine=1
+    rm -rf "$dir.coarse" && mv "$dir" "$dir.coarse"
+    args=() prev=""
+    for a in "$@"; do [[ $prev == displacement ]] && a=0.002; args+=("$a"); prev=$a; done
+    set -- "${args[@]}"
+    echo "REDO     $regime/$name with displacement 0.002 (lost $(cat "$dir.coarse/lost.txt") spheres)"
+  fi
   [[ -s $dir/summary.txt ]] && exit 0
   [[ -e $dir/FAILED && -z ${SWEEP_RETRY:-} ]] && exit 0
   pack=$results/packings/$packkey/pack.restart
   [[ -s $pack.txt ]] || { echo "SKIPPED  $regime/$name: no packing $packkey"; exit 0; }
   rm -rf "$dir" && mkdir -p "$dir"
+  [[ -n $refine ]] && echo "displacement 0.002 (the run with 0.01 lost spheres: $dir.coarse)" > "$dir/refined"
   start=$(date +%s)
   if stdbuf -oL "$liggghts" -in "$root/cases/sinter/in.sinter" -var cases "$root/cases" -var packfile "$pack" \
       -var out "$dir" "$@" -log "$dir/log.liggghts" > "$dir/screen.txt" 2>&1; then
@@ -238,7 +254,7 @@ post=$(find_post)
 while read -r _ reg name _; do
   [[ -s $results/runs/$reg/$name/summary.txt ]] && postprocess_run "$results/runs/$reg/$name"
 done < "$jobfile"
-lost=$(cat "$results"/runs/*/*/lost.txt 2> /dev/null | awk '$1 > 0 { n++; s += $1 } END { printf "%d runs lost %d spheres", n, s }')
+lost=$(for f in "$results"/runs/*/*/lost.txt; do [[ $f == *.coarse/lost.txt ]] || cat "$f"; done 2> /dev/null | awk '$1 > 0 { n++; s += $1 } END { printf "%d runs lost %d spheres", n, s }')
 echo "sweep: $lost (they left the box; dropped from the measures)"
 for fig in $(printf '%s\n' "${figures[@]}" | sed 's/^fig6$/fig5/; s/^fig10$/fig9/' | sort -u); do
   mkdir -p "$results/$fig"
