@@ -15,7 +15,9 @@
 #                                   start); the run starts at DT/4096 and doubles the step up to DT. The
 #                                   bound acts on the next step (it judges the last step's velocities), so a
 #                                   sudden event can move a particle further in one step: the solver's own
-#                                   refusal (maxDisplacement) is set to 1 radius; RUN/dt.csv logs every step
+#                                   refusal (maxDisplacement) is set to 1 radius; RUN/dt.csv logs every step.
+#                                   A run that loses more than 1 % of its spheres that way is redone once
+#                                   with displacement 0.002 (first attempt kept as RUN.coarse)
 #                          massive  inertia, integrated without numerical lag: fix sinter/implicit with
 #                                   beta = 1e19 for every case (one beta for all, as in the paper), fixed
 #                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
