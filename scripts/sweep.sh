@@ -23,6 +23,9 @@
 #                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
 #                                   massless one by 12 % at 60000 s (time to 0.34: +8 %); the inertial lag
 #                                   falls like beta Delta_b^2 / R^5 (larger R, lower T)
+#                          paperbeta the paper's beta = 1e12 where it runs stably: as massless (fix
+#                                   sinter/implicit, adaptive step) with beta = 1e12; its inertial lag is
+#                                   ~1e-7 of the massive regime's, so it reproduces the massless curves
 #                          qs       the older "quasi-static" regime: implicit per-contact dashpot, dt = 5 s
 #                                   scaled with tau, beta = 6.25e14 (dt/5 s)^2 (22 um/R)^3 (bounds the
 #                                   first-step overlap jump of a new contact to ~0.01 R; maxOverlapChange 2);
@@ -206,13 +209,13 @@ regime_args() { # REGIME R T
     if (reg == "explicit") { beta = 1e19; integ = "explicit" }
     if (reg == "paper") { beta = 1e12; dt = 1; maxs = 400000; ev = every * 5; moc = 1 }
     extra = ""
-    if (reg == "massless" || reg == "massive") {
+    if (reg == "massless" || reg == "massive" || reg == "paperbeta") {
       integ = "quasistatic"; dt = dt * 64 / 5; ev = int(every / 12.8); if (ev < 1) ev = 1
       extra = " -var cgTolerance 1e-6 -var cgMaxIterations 20000"
     }
     if (reg == "massive") beta = 1e19
-    if (reg == "massless") {
-      beta = 1
+    if (reg == "massless" || reg == "paperbeta") {
+      beta = reg == "paperbeta" ? 1e12 : 1
       extra = extra sprintf(" -var timestepping adaptive -var dtMax %.6g -var dtMin %.6g -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.01 -var maxDisplacement 1", dt, dt * 1e-8)
       dt = dt / 4096
     }
