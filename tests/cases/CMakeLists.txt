@@ -14,3 +14,8 @@ if(TARGET sinter-post)
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_quick)
   set_tests_properties(cases_sweep_quick PROPERTIES LABELS cases TIMEOUT 300)
 endif()
+# The same case on 1 and 2 MPI ranks: equal densification curves and sinter-post measures.
+add_test(NAME cases_ranks_system1
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ranks_case.sh $<TARGET_FILE:liggghts-sinter>
+          ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/ranks_system1 ${_post})
+set_tests_properties(cases_ranks_system1 PROPERTIES LABELS cases TIMEOUT 300 PROCESSORS 2)
