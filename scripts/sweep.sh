@@ -73,13 +73,8 @@ postprocess_run() {
   dt=$(sed -n 's/.* dt=\([^ ]*\) .*/\1/p' "$dir/summary.txt")
   "$post" --intersect --csv "$dir/post.csv" --dt "$dt" "$dir/sinter.dump" 2> "$dir/post.err" || return 0
   # the time column from the run's own log (densification.csv, written at the dumped steps): with an
-  # adaptive time step (massless regime) step x dt is not the simulated time; a frame without a logged
-  # time (none expected) gets an empty time
-  if [[ -s $dir/densification.csv ]]; then
-    awk -F, -v OFS=, 'NR == FNR { if (FNR > 1) t[$1] = $2; next }
-      FNR == 1 { print; next } { $2 = ($1 in t) ? t[$1] : ($1 == 0 ? 0 : ""); print }' \
-      "$dir/densification.csv" "$dir/post.csv" > "$dir/post.csv.tmp" && mv "$dir/post.csv.tmp" "$dir/post.csv"
-  fi
+  # adaptive time step (massless regime) step x dt is not the simulated time
+  [[ -s $dir/densification.csv ]] && "$root/scripts/logged_times.sh" "$dir/densification.csv" "$dir/post.csv"
   awk -F, 'NR == 2 { n0 = $3 } END { print n0 - $3 }' "$dir/post.csv" > "$dir/lost.txt"
 }
 
