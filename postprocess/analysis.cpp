@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <utility>
 
 namespace sinter {
@@ -47,6 +48,82 @@ std::string list_ids(const std::vector<std::int64_t> &ids) {
     text += " ...";
   return text;
 }
+
+// The rigid motion that best maps the reference positions onto the current ones: x ~ c + R (x0 - c0), with c,
+// c0 the centroids of the analysed particles and R the rotation factor of the polar decomposition of
+// H = sum (x - c)(x0 - c0)^T (a uniform shrink leaves it the identity). undo() maps a current position back.
+class RigidMotion {
+public:
+  RigidMotion(const Points &points, const Frame &ref, const std::vector<std::uint32_t> &gathered) {
+    const std::size_t n = gathered.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t r = gathered[k];
+      const double x[3] = {points.x[k], points.y[k], points.z[k]}, x0[3] = {ref.x[r], ref.y[r], ref.z[r]};
+      for (int a = 0; a < 3; ++a) {
+        centre_[a] += x[a] / static_cast<double>(n);
+        centre0_[a] += x0[a] / static_cast<double>(n);
+      }
+    }
+    double h[3][3] = {};
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t r = gathered[k];
+      const double x[3] = {points.x[k] - centre_[0], points.y[k] - centre_[1], points.z[k] - centre_[2]};
+      const double x0[3] = {ref.x[r] - centre0_[0], ref.y[r] - centre0_[1], ref.z[r] - centre0_[2]};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          h[a][b] += x[a] * x0[b];
+    }
+    polar_rotation(h);
+  }
+
+  // out = c0 + R^T (x - c); out may be x.
+  void undo(const double *x, double *out) const {
+    const double d[3] = {x[0] - centre_[0], x[1] - centre_[1], x[2] - centre_[2]};
+    for (int a = 0; a < 3; ++a)
+      out[a] = centre0_[a] + rotation_[0][a] * d[0] + rotation_[1][a] * d[1] + rotation_[2][a] * d[2];
+  }
+
+private:
+  // rotation_ = the orthogonal factor of h, by Higham's iteration R <- (R + R^-T) / 2 from R = h / |h|
+  // (quadratic convergence); the identity when h is singular or a reflection (coplanar or degenerate sets).
+  void polar_rotation(double (&h)[3][3]) {
+    double r[3][3];
+    double scale = 0;
+    for (const auto &row : h)
+      for (double v : row)
+        scale = std::max(scale, std::fabs(v));
+    if (!(scale > 0))
+      return;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        r[a][b] = h[a][b] / scale;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      // cofactor matrix / det = R^-T
+      const double c[3][3] = {{r[1][1] * r[2][2] - r[1][2] * r[2][1], r[1][2] * r[2][0] - r[1][0] * r[2][2],
+                               r[1][0] * r[2][1] - r[1][1] * r[2][0]},
+                              {r[0][2] * r[2][1] - r[0][1] * r[2][2], r[0][0] * r[2][2] - r[0][2] * r[2][0],
+                               r[0][1] * r[2][0] - r[0][0] * r[2][1]},
+                              {r[0][1] * r[1][2] - r[0][2] * r[1][1], r[0][2] * r[1][0] - r[0][0] * r[1][2],
+                               r[0][0] * r[1][1] - r[0][1] * r[1][0]}};
+      const double det = r[0][0] * c[0][0] + r[0][1] * c[0][1] + r[0][2] * c[0][2];
+      if (!(det > 1e-300))
+        return;
+      double change = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const double next = 0.5 * (r[a][b] + c[a][b] / det);
+          change = std::max(change, std::fabs(next - r[a][b]));
+          r[a][b] = next;
+        }
+      if (change < 1e-15)
+        break;
+    }
+    std::copy(&r[0][0], &r[0][0] + 9, &rotation_[0][0]);
+  }
+
+  double centre_[3] = {0, 0, 0}, centre0_[3] = {0, 0, 0};
+  double rotation_[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+};
 
 // find_pairs, with the frame named in its errors.
 std::vector<Pair> search(const Frame &frame, const Points &points, const Box *box, double cutoff,
@@ -111,6 +188,8 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
   const std::size_t n = first.size();
   if (n == 0)
     throw InputError(where(first) + ": the first frame has no particles");
+  if (options.remove_rotation && periodic_box(first) != nullptr)
+    throw InputError(where(first) + ": --remove-rotation needs a free compact, but the box is periodic");
   if (const auto duplicate = index_of_id_.assign(first.id))
     throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
@@ -354,9 +433,15 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     }
     double sum = 0;
     std::size_t count = 0;
+    const std::optional<RigidMotion> rigid =
+        options_.remove_rotation ? std::optional<RigidMotion>(RigidMotion(points, ref, gathered_))
+                                 : std::nullopt;
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t r = gathered_[k];
-      double d[3] = {points.x[k] - ref.x[r], points.y[k] - ref.y[r], points.z[k] - ref.z[r]};
+      double x[3] = {points.x[k], points.y[k], points.z[k]};
+      if (rigid)
+        rigid->undo(x, x);
+      double d[3] = {x[0] - ref.x[r], x[1] - ref.y[r], x[2] - ref.z[r]};
       if (wrapped != nullptr)
         wrapped->minimum_image(d[0], d[1], d[2]);
       const double v[3] = {centre_[0] - ref.x[r], centre_[1] - ref.y[r], centre_[2] - ref.z[r]};

@@ -24,6 +24,9 @@ struct AnalysisOptions {
   VolumeMethod volume = VolumeMethod::Gyration;
   bool raw_variance = false; // variance of distances in dump length units instead of mean radii
   bool intersect = false;    // drop ids missing from a frame (or new in it) instead of failing
+  // theta of the displacements left after removing the analysed particles' best rigid motion (translation
+  // of their centroid and rotation), for compacts that turn or drift as a whole; free compacts only
+  bool remove_rotation = false;
   bool particle_fields = false;
   unsigned threads = 1;
 };

@@ -133,6 +133,9 @@ int run(int argc, char **argv) {
   app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");
   app.add_flag("--intersect", options.intersect,
                "drop ids missing from a frame or new in it instead of stopping");
+  app.add_flag("--remove-rotation", options.remove_rotation,
+               "theta of the displacements left after removing the compact's best rigid motion (its "
+               "centroid's translation and rotation; free compacts only)");
   app.add_flag("--timing", timing,
                "print the seconds of each step (first frame, later frames) to standard error");
   app.add_option("--threads", options.threads,

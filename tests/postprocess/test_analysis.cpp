@@ -86,6 +86,49 @@ TEST_P(AffineShrink, GivesZeroAngleScaledVarianceAndKnownDensification) {
   EXPECT_GT(m1.coordination_mean, m0.coordination_mean);
 }
 
+// A compact that shrinks by s and turns rigidly by 20 degrees about a tilted axis through a shifted centre:
+// theta measures the turn (large), --remove-rotation removes it and gives the shrink's theta = 0; the
+// variance and densification do not depend on the option. A periodic box refuses the option.
+TEST(RemoveRotation, RigidTurnOfAShrinkingCompactGivesZeroAngle) {
+  const double s = 0.95, angle = 20 * 3.14159265358979323846 / 180;
+  Frame first = lattice_frame(343, 1.9, 1, 11);
+  const auto c = centroid(first);
+  Frame later = shrunk(first, s, c.data(), 1000);
+  const double axis[3] = {1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+  const double shift[3] = {0.3, -0.2, 0.1};
+  for (std::size_t i = 0; i < later.size(); ++i) {
+    const double p[3] = {later.x[i] - c[0], later.y[i] - c[1], later.z[i] - c[2]};
+    // Rodrigues: p cos + (a x p) sin + a (a.p)(1 - cos)
+    const double ap = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
+    const double axp[3] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
+                           axis[0] * p[1] - axis[1] * p[0]};
+    double q[3];
+    for (int d = 0; d < 3; ++d)
+      q[d] = p[d] * std::cos(angle) + axp[d] * std::sin(angle) + axis[d] * ap * (1 - std::cos(angle)) + c[d] +
+             shift[d];
+    later.x[i] = q[0];
+    later.y[i] = q[1];
+    later.z[i] = q[2];
+  }
+  AnalysisOptions plain, derotated;
+  derotated.remove_rotation = true;
+  Analysis a(first, plain), b(first, derotated);
+  analyse(a, first);
+  analyse(b, first);
+  const FrameMetrics ma = analyse(a, later), mb = analyse(b, later);
+  EXPECT_GT(ma.theta_mean_deg, 30);
+  EXPECT_NEAR(mb.theta_mean_deg, 0, 1e-6);
+  EXPECT_EQ(ma.variance, mb.variance);
+  EXPECT_EQ(ma.densification, mb.densification);
+  EXPECT_NEAR(mb.densification, std::pow(s, -3) - 1, 1e-12);
+  // Without a turn the option changes nothing measurable.
+  const Frame still_shrinking = shrunk(first, s, c.data(), 1000);
+  Analysis p(first, plain), q(first, derotated);
+  EXPECT_NEAR(analyse(p, still_shrinking).theta_mean_deg, analyse(q, still_shrinking).theta_mean_deg, 1e-6);
+  first.box->periodic = {true, true, true};
+  EXPECT_THROW(Analysis(first, derotated), InputError);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryVolume, AffineShrink,
                          ::testing::Values(VolumeMethod::Gyration, VolumeMethod::Hull, VolumeMethod::Box));
 
