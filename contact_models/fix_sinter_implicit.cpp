@@ -60,6 +60,10 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
       if (value != "yes" && value != "no")
         error->fix_error(FLERR, this, ("neckAveraging = " + value + " is not one of yes, no").c_str());
       neck_averaging_ = value == "yes";
+    } else if (key == "retry") {
+      if (value != "yes" && value != "no")
+        error->fix_error(FLERR, this, ("retry = " + value + " is not one of yes, no").c_str());
+      retry_ = value == "yes";
     } else if (key == "maxOverlapChange") {
       max_overlap_change_ = readNonNegative(key, value);
     } else {
@@ -70,7 +74,7 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
     max_overlap_change_ = neck_averaging_ ? 0.0 : 1.0;
   time_integrate = 1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 6;
   global_freq = 1;
   extvector = 0;
   comm_forward = kDofsPerParticle;
@@ -161,10 +165,9 @@ void FixSinterImplicit::foldGhosts(double *vector) {
     vector[k] = 0.0;
 }
 
-void FixSinterImplicit::initial_integrate(int) {
+void FixSinterImplicit::solve(double dt) {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  const double dt = update->dt;
   gatherContacts();
 
   velocity_.assign(kDofsPerParticle * nall, 0.0);
@@ -206,18 +209,38 @@ void FixSinterImplicit::initial_integrate(int) {
         << "'preconditioner jacobi'";
     error->all(FLERR, out.str().c_str());
   }
-
   solver_comm.updateGhosts(velocity_.data());
-  checkOverlapChanges(dt);
-  checkDisplacements(dt);
+}
 
-  for (int i = 0; i < nlocal; ++i)
+void FixSinterImplicit::initial_integrate(int) {
+  solve(update->dt);
+  // retry yes: a step that would move a particle too far is solved again with half the time step.
+  for (int halvings = 0; displacementTooLarge(update->dt, retry_ && halvings < kMaxHalvings); ++halvings) {
+    halveTimeStep();
+    solve(update->dt);
+  }
+  const double dt = update->dt;
+  checkOverlapChanges(dt);
+
+  for (int i = 0; i < atom->nlocal; ++i)
     for (int k = 0; k < 3; ++k) {
       atom->v[i][k] = velocity_[kDofsPerParticle * i + k];
       atom->omega[i][k] = velocity_[kDofsPerParticle * i + 3 + k];
       atom->x[i][k] += dt * atom->v[i][k];
     }
   simulated_time_ += dt;
+}
+
+void FixSinterImplicit::halveTimeStep() {
+  // The steps before this one keep their time: Update reckons time = atime + (ntimestep - atimestep) dt.
+  update->atime += static_cast<double>(update->ntimestep - 1 - update->atimestep) * update->dt;
+  update->atimestep = update->ntimestep - 1;
+  update->dt *= 0.5;
+  ++retries_;
+  if (force->pair)
+    force->pair->reset_dt();
+  for (int k = 0; k < modify->nfix; ++k)
+    modify->fix[k]->reset_dt();
 }
 
 void FixSinterImplicit::checkOverlapChanges(double dt) {
@@ -239,9 +262,9 @@ void FixSinterImplicit::checkOverlapChanges(double dt) {
   }
 }
 
-void FixSinterImplicit::checkDisplacements(double dt) {
+bool FixSinterImplicit::displacementTooLarge(double dt, bool may_retry) {
   if (max_displacement_ <= 0.0)
-    return;
+    return false;
   int worst = -1;
   double largest = 0.0;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -252,8 +275,14 @@ void FixSinterImplicit::checkDisplacements(double dt) {
       worst = i;
     }
   }
-  if (largest <= max_displacement_)
-    return;
+  double global = 0.0;
+  MPI_Allreduce(&largest, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (global <= max_displacement_)
+    return false;
+  if (may_retry)
+    return true;
+  if (largest < global) // another rank holds the particle and stops the run
+    return false;
   std::ostringstream out;
   out << "fix sinter/implicit: atom " << atom->tag[worst] << " would move by " << largest
       << " radii in one step (dt = " << dt << " s), more than maxDisplacement = " << max_displacement_
@@ -261,7 +290,9 @@ void FixSinterImplicit::checkDisplacements(double dt) {
       << " fix sinter/adapt keeps the displacement per step bounded), or the contacts hardly resist this"
       << " motion (a nearly free mechanism, e.g. no-slip constraints that are almost degenerate with eta > 0"
       << " in a loose packing), so that its massless velocity is bounded only by the mass. Choose a smaller"
-      << " timestep or fix sinter/adapt, a larger massScaling (densities scaled accordingly), or eta = 0";
+      << " timestep or fix sinter/adapt (or 'retry yes'), a larger massScaling (densities scaled "
+         "accordingly),"
+      << " or eta = 0";
   stopOnThisRank(lmp, out.str());
 }
 
@@ -275,8 +306,10 @@ double FixSinterImplicit::compute_vector(int index) {
     return last_residual_;
   case 3:
     return simulated_time_;
-  default:
+  case 4:
     return update->dt;
+  default:
+    return retries_;
   }
 }
 

@@ -1,5 +1,5 @@
 // fix ID all sinter/implicit [tolerance T] [maxIterations N] [preconditioner mass|jacobi]
-//                            [neckAveraging yes|no] [maxOverlapChange X] [maxDisplacement D]
+//                            [neckAveraging yes|no] [maxOverlapChange X] [maxDisplacement D] [retry yes|no]
 //
 // Fully implicit, quasi-static integration of a sintering packing, replacing fix nve/sphere:
 // every step solves (M/dt + C) v_new = M v/dt + F_s(x) for all velocities and angular velocities
@@ -13,11 +13,13 @@
 // without neck averaging and to 0 (no check) with it. A step that would move a particle by more than
 // D R (default 0.05) stops the run too: near-degenerate no-slip constraints (eta > 0 in loose
 // packings) give massless velocities like 1/sigma of the constraints, bounded only by the mass term.
+// retry yes: such a step is solved again with half the time step (up to 30 times) instead; the time
+// step stays halved (fix sinter/adapt lets it grow again).
 // Walls (fix wall/gran model sintering, at rest) enter the solve as contacts with a body at rest:
 // the wall models hand the fix their contacts of each force pass (WallContactSink).
 // Global vector for thermo output: [1] CG iterations of the last step, [2] force evaluations so far
 // (products with C, plus the pair style's own evaluation each step), [3] last relative residual,
-// [4] simulated time since the fix was defined, [5] time step.
+// [4] simulated time since the fix was defined, [5] time step, [6] halvings by retry so far.
 #ifndef FIX_SINTER_IMPLICIT_H
 #define FIX_SINTER_IMPLICIT_H
 
@@ -46,6 +48,8 @@ public:
   void unpack_reverse_comm(int n, int *list, double *buf) override;
 
 private:
+  // Gathers the contacts and solves the velocities of a step dt into velocity_ (ghost rows updated).
+  void solve(double dt);
   void gatherContacts();
   // Appends the contact of i with j (j < 0: a wall at rest) to the solve, its dashpots and sintering
   // force times `share`.
@@ -53,7 +57,11 @@ private:
                   double radius_j, bool tangential, double share);
   void foldGhosts(double *vector);
   void checkOverlapChanges(double dt);
-  void checkDisplacements(double dt);
+  // True when a particle would move more than maxDisplacement radii over dt and may_retry; without
+  // may_retry such a step stops the run with a message (the rank holding the particle reports it).
+  bool displacementTooLarge(double dt, bool may_retry);
+  // This step with half the time step, LIGGGHTS' clock kept right for the steps before it.
+  void halveTimeStep();
 
   Parameters parameters_;
   SolverSettings settings_;
@@ -65,6 +73,9 @@ private:
   double max_overlap_change_ = -1.0;       // negative: the default of the neck-averaging choice
   bool neck_averaging_ = true;
   double max_displacement_ = 0.05;
+  bool retry_ = false;
+  static constexpr int kMaxHalvings = 30; // dt / 2^30 ~ 1e-9 dt
+  double retries_ = 0.0;
   std::vector<double> velocity_;
   std::vector<double> mass_over_dt_;
   double *comm_vector_ = nullptr;

@@ -22,6 +22,12 @@ two_sphere_test(quasistatic_equal_1050C radius1 22e-6 radius2 22e-6 temperature 
 two_sphere_test(quasistatic_unequal_950C radius1 22e-6 radius2 40e-6 temperature 1223.15 beta 1 dt 20 eta 0.4 h0 0.02 tend 1e6 integrator quasistatic)
 two_sphere_test(quasistatic_no_averaging radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 10 eta 0 h0 0.01 tend 3e5 integrator quasistatic neckAveraging no)
 two_sphere_test(quasistatic_paper_beta radius1 30e-6 radius2 30e-6 temperature 1323.15 beta 1e12 dt 1 eta 0.001 h0 0.02 tend 2e5 integrator quasistatic)
+# fix sinter/implicit retry yes: 5/7 um spheres at dt = 60 s would move more than maxDisplacement = 0.01 R in the
+# first step (refused without retry, see refuse.implicit_displacement_without_retry); the step is solved again
+# with a halved dt, then fix sinter/adapt lets it grow: exact (neck averaging).
+two_sphere_test(quasistatic_retry_small_spheres radius1 5e-6 radius2 7e-6 temperature 1173.15 eta 0.7 h0 0.005 tend 2e4
+                integrator quasistatic beta 1 dt 60 maxDisplacement 0.01 retry yes timestepping adaptive neckChange 0.001
+                dtMin 1e-3 dtMax 1e4)
 # Adaptive time steps (fix sinter/adapt) with both implicit integrators, from 0.1 s up to 1e4 s.
 two_sphere_test(adaptive_quasistatic radius1 22e-6 radius2 22e-6 temperature 1323.15 beta 1 dt 0.1 eta 0 h0 0.01 tend 3e5
                 integrator quasistatic timestepping adaptive neckChange 0.01 dtMin 1e-3 dtMax 1e4)
@@ -114,6 +120,12 @@ add_test(NAME refuse.logged_implicit_moving_wall COMMAND ${EXPECT_LOGGED} ${WORK
          "ERROR on proc 0: fix sinter/implicit: the wall touching atom 1 moves"
          $<TARGET_FILE:liggghts-sinter> ${SPHERE_WALL} -var wall moving)
 set_tests_properties(refuse.logged_explicit_below_limit refuse.logged_implicit_moving_wall PROPERTIES LABELS liggghts)
+add_test(NAME refuse.implicit_displacement_without_retry COMMAND ${EXPECT} ${WORK}/refuse_displacement_without_retry
+         "fix sinter/implicit: atom 1 would move by 0.0705005 radii in one step \\(dt = 300 s\\), more than maxDisplacement = 0.05"
+         $<TARGET_FILE:liggghts-sinter> -in ${CASES}/two_spheres/in.two_spheres -log none -echo none -var cases ${CASES}
+         -var out two_spheres.csv -var radius1 5e-6 -var radius2 7e-6 -var temperature 1173.15 -var eta 0.7 -var h0 0.005
+         -var integrator quasistatic -var beta 1 -var dt 300 -var tend 1e4)
+set_tests_properties(refuse.implicit_displacement_without_retry PROPERTIES LABELS liggghts)
 refusal_test(explicit_below_limit "explicit normal dashpot unstable at the contact of atom 1 with atom 2: c dt / m = [0-9.e+]+ > 2 .*Stable here: massScaling >= [0-9.e+]+ .* or timestep <= [0-9.e+-]+ s"
              -var integrator explicit -var beta 1e14 -var dt 1 -var tend 1000)
 refusal_test(explicit_sliding "explicit tangential dashpot unstable .*massScaling = 1e\\+15"
@@ -159,6 +171,8 @@ lattice_test(mpi_explicit mpi -var integrator explicit -var beta 1e18)
 lattice_test(quasistatic_ranks solver -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10)
 lattice_test(quasistatic_wall_ranks walls -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10
              -var extra ${CMAKE_CURRENT_SOURCE_DIR}/lattice_wall.in)
+lattice_test(quasistatic_retry_ranks solver -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 10
+             -var maxDisplacement 1e-4 -var retry yes)
 lattice_test(quasistatic_massless_tangential_off solver -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 40)
 lattice_test(quasistatic_rigid_motion rigid -var integrator quasistatic -var beta 1 -var dt 10 -var eta 0 -var nsteps 20
              -var drift 1e-8 -var spin 2e-5)
