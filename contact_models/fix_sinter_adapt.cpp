@@ -8,10 +8,8 @@
 #include "atom.h"
 #include "error.h"
 #include "force.h"
-#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -137,14 +135,8 @@ void FixSinterAdapt::end_of_step() {
   const double remaining = until_ - update->get_cur_time();
   if (until_ > 0.0)
     dt = remaining > 0.0 ? std::min(dt, remaining) : dt_min_;
-  if (dt == update->dt)
-    return;
-  update->update_time();
-  update->dt = dt;
-  if (force->pair)
-    force->pair->reset_dt();
-  for (int k = 0; k < modify->nfix; ++k)
-    modify->fix[k]->reset_dt();
+  if (dt != update->dt)
+    setTimeStep(lmp, dt, false);
 }
 
 double FixSinterAdapt::compute_vector(int index) {

@@ -232,15 +232,8 @@ void FixSinterImplicit::initial_integrate(int) {
 }
 
 void FixSinterImplicit::halveTimeStep() {
-  // The steps before this one keep their time: Update reckons time = atime + (ntimestep - atimestep) dt.
-  update->atime += static_cast<double>(update->ntimestep - 1 - update->atimestep) * update->dt;
-  update->atimestep = update->ntimestep - 1;
-  update->dt *= 0.5;
   ++retries_;
-  if (force->pair)
-    force->pair->reset_dt();
-  for (int k = 0; k < modify->nfix; ++k)
-    modify->fix[k]->reset_dt();
+  setTimeStep(lmp, 0.5 * update->dt, true);
 }
 
 void FixSinterImplicit::checkOverlapChanges(double dt) {

@@ -175,6 +175,21 @@ void ModelState::connect(const char *caller, bool tangential) {
       wall_sinks.push_back(sink);
 }
 
+void setTimeStep(LAMMPS *lmp, double dt, bool this_step) {
+  Update *update = lmp->update;
+  if (this_step) {
+    update->atime += static_cast<double>(update->ntimestep - 1 - update->atimestep) * update->dt;
+    update->atimestep = update->ntimestep - 1;
+  } else {
+    update->update_time();
+  }
+  update->dt = dt;
+  if (lmp->force->pair)
+    lmp->force->pair->reset_dt();
+  for (int k = 0; k < lmp->modify->nfix; ++k)
+    lmp->modify->fix[k]->reset_dt();
+}
+
 void stopOnThisRank(LAMMPS *lmp, const std::string &message) {
   int rank = 0;
   MPI_Comm_rank(lmp->world, &rank);

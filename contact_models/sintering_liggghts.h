@@ -182,6 +182,11 @@ inline ContactGeometry contactGeometry(const Coefficients &c, bool wall, double 
   return {rstar, a2, std::sqrt(a2)};
 }
 
+// Sets the time step to dt and tells the pair style and every fix (reset_dt). this_step: dt applies to the
+// step under way, the steps before it keep their time; else from the next step on, the steps so far keep
+// theirs (LIGGGHTS reckons time = atime + (ntimestep - atimestep) dt).
+void setTimeStep(LAMMPS_NS::LAMMPS *lmp, double dt, bool this_step);
+
 // Stops the run from one rank with `message`, like error->one, but written to the screen and the log file
 // and flushed first: error->one of LIGGGHTS 3.8 writes to the screen only and aborts without flushing, so
 // with the output redirected to a file or a pipe (a batch job) its message would be lost.

@@ -85,48 +85,31 @@ TEST(VtkReader, AgreesWithTheTextReaderOnTheSameFrames) {
 
 TEST(VtkReader, ErrorsNameTheFile) {
   const auto dir = scratch_dir();
+  auto vtk_error = [](const std::string &path) {
+    return error_of([&] {
+      Frame g;
+      read_vtk_frame(path, g);
+    });
+  };
   Frame f = lattice_frame(8, 2, 1, 21);
   const std::string none = (dir / "missing_1.vtp").string();
-  EXPECT_EQ(error_of([&] {
-              Frame g;
-              read_vtk_frame(none, g);
-            }),
-            none + ": cannot open");
+  EXPECT_EQ(vtk_error(none), none + ": cannot open");
   const std::string no_radius = (dir / "r_1.vtp").string();
   write_vtk(f, no_radius, "mass");
-  EXPECT_EQ(error_of([&] {
-              Frame g;
-              read_vtk_frame(no_radius, g);
-            }),
-            no_radius + ": no point array 'radius' or 'diameter'");
+  EXPECT_EQ(vtk_error(no_radius), no_radius + ": no point array 'radius' or 'diameter'");
   const std::string no_step = (dir / "frame.vtp").string();
   write_vtk(f, no_step);
-  EXPECT_EQ(error_of([&] {
-              Frame g;
-              read_vtk_frame(no_step, g);
-            }),
-            no_step + ": no step number in the file name (LIGGGHTS writes it for '*')");
+  EXPECT_EQ(vtk_error(no_step), no_step + ": no step number in the file name (LIGGGHTS writes it for '*')");
   const std::string garbage = (dir / "bad_3.vtp").string();
   write_file(garbage, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece NumberOf");
-  EXPECT_NE(error_of([&] {
-              Frame g;
-              read_vtk_frame(garbage, g);
-            }).find(garbage + ": "),
-            std::string::npos);
+  EXPECT_NE(vtk_error(garbage).find(garbage + ": "), std::string::npos);
   const std::string legacy_garbage = (dir / "bad_4.vtk").string();
   write_file(legacy_garbage, "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n1 2\n");
-  EXPECT_NE(error_of([&] {
-              Frame g;
-              read_vtk_frame(legacy_garbage, g);
-            }).find(legacy_garbage + ": "),
-            std::string::npos);
+  EXPECT_NE(vtk_error(legacy_garbage).find(legacy_garbage + ": "), std::string::npos);
   // LIGGGHTS writes the box as a rectilinear grid next to the frames: not a frame.
   const std::string box = kData + "/liggghts_periodic_boundingBox_1500.vtk";
   EXPECT_EQ(
-      error_of([&] {
-        Frame g;
-        read_vtk_frame(box, g);
-      }),
+      vtk_error(box),
       box + ": not a VTK point data set (vtkRectilinearGrid); LIGGGHTS bounding-box files are not frames");
 }
 
