@@ -21,7 +21,7 @@ endif()
 
 # The analysis core: plain C++ (frames as arrays, readers, measures), no VTK types in its interface.
 add_library(sinter_post_core STATIC
-  analysis.cpp dump_text.cpp dump_vtk.cpp format.cpp frame.cpp line_reader.cpp neighbours.cpp
+  analysis.cpp dump_text.cpp dump_vtk.cpp format.cpp frame.cpp line_reader.cpp neighbours.cpp token_index.cpp
   parse_number.cpp series.cpp volume.cpp vtk_output.cpp)
 target_include_directories(sinter_post_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sinter_post_core PRIVATE ${SINTER_WARNINGS})

@@ -1,6 +1,7 @@
 #include "dump_text.h"
 
 #include "parse_number.h"
+#include "token_index.h"
 
 #include <algorithm>
 #include <array>
@@ -236,20 +237,111 @@ class AtomLineParser {
 public:
   AtomLineParser(const LineReader &lines, std::size_t announced, std::size_t columns,
                  std::vector<Field> fields)
-      : lines_(lines), announced_(announced), columns_(columns), fields_(std::move(fields)) {}
+      : lines_(lines), announced_(announced), columns_(columns), fields_(std::move(fields)) {
+    for (const Field &f : fields_)
+      if (f.kind != Field::Skip)
+        values_.push_back(f);
+  }
 
   // Parses the lines of [text, end), each ending in '\n', but at most `max`, into rows `row`, `row` + 1,
   // ...; the first is line number `number`. Returns the end of the last line parsed; `count` becomes
-  // their number.
+  // their number. Block by block of whole lines; a line longer than a block is read on its own.
   const char *parse(const char *text, const char *end, std::size_t max, std::size_t row, std::size_t number,
                     std::size_t &count) const {
-    for (count = 0; count < max && text != end; ++count)
-      text = parse_line(text, end, row + count, number + count);
+    TokenIndex index;
+    for (count = 0; count < max && text != end;) {
+      const char *block_end = end;
+      if (static_cast<std::size_t>(end - text) > kBlock) {
+        const void *newline = ::memrchr(text, '\n', kBlock);
+        if (newline == nullptr) {
+          text = parse_line(text, end, row + count, number + count);
+          ++count;
+          continue;
+        }
+        block_end = static_cast<const char *>(newline) + 1;
+      }
+      std::size_t parsed = 0;
+      text = parse_block(text, block_end, end, max - count, row + count, number + count, index, parsed);
+      count += parsed;
+    }
     return text;
   }
 
 private:
-  // Returns the start of the next line.
+  // Bytes per block: the text and its index stay in the first-level cache between the two passes.
+  static constexpr std::size_t kBlock = std::size_t{1} << 15;
+  static_assert(kBlock <= TokenIndex::kMaxBlock);
+
+  // Parses the lines of [first, last), which ends in '\n', but at most `max`, as `parse` does. First the
+  // fields of the block are found 64 bytes at a time. When every line has as many fields as columns,
+  // the values are read column by column where they start (a tight loop per column); otherwise, or when
+  // a value is bad or the block holds a '\r', the block goes through parse_line, which reports the first
+  // bad line. Both ways split a line into the same fields.
+  const char *parse_block(const char *first, const char *last, const char *limit, std::size_t max,
+                          std::size_t row, std::size_t number, TokenIndex &index, std::size_t &count) const {
+    index_tokens(first, static_cast<std::size_t>(last - first), index);
+    count = std::min(max, index.lines);
+    if (!index.carriage_return && every_line_has_all_columns(first, index, count) &&
+        std::all_of(values_.begin(), values_.end(), [&](const Field &f) {
+          return read_column(f, first, index.field_starts.data(), limit, row, count);
+        }))
+      return first + index.line_ends[count - 1] + 1;
+    const char *line = first;
+    for (std::size_t k = 0; k < count; ++k)
+      line = parse_line(line, limit, row + k, number + k);
+    return line;
+  }
+
+  // True when each of the first `lines` lines of the indexed block has exactly one field per column and
+  // does not start with 'I' (as ITEM: does): then field c of line k is field k * columns + c.
+  bool every_line_has_all_columns(const char *first, const TokenIndex &index, std::size_t lines) const {
+    if (index.fields < lines * columns_)
+      return false;
+    const std::uint32_t *const starts = index.field_starts.data();
+    for (std::size_t k = 0; k < lines; ++k) {
+      const std::size_t next = (k + 1) * columns_;
+      if (starts[next - 1] > index.line_ends[k] ||
+          (next < index.fields && starts[next] < index.line_ends[k]) || first[starts[k * columns_]] == 'I')
+        return false;
+    }
+    return true;
+  }
+
+  // Reads the values of field `f` (not Skip) of `lines` lines laid out as every_line_has_all_columns
+  // says into rows `row`, `row` + 1, ...; false at the first bad one.
+  bool read_column(const Field &f, const char *first, const std::uint32_t *starts, const char *limit,
+                   std::size_t row, std::size_t lines) const {
+    const std::uint32_t *start = starts + f.column;
+    for (std::size_t k = 0; k < lines; ++k, start += columns_)
+      if (read_value(f, first + *start, limit, row + k) == nullptr)
+        return false;
+    return true;
+  }
+
+  // Reads the value of field `f` (not Skip) at `token` into row `row`. Returns the end of the field, or
+  // nullptr when the field is not a valid value.
+  static const char *read_value(const Field &f, const char *token, const char *limit, std::size_t row) {
+    const char *p = nullptr;
+    switch (f.kind) {
+    case Field::Skip:
+      break;
+    case Field::Id:
+      p = scan_integer(token, f.id[row]);
+      break;
+    case Field::Int:
+      p = scan_integer(token, f.integer[row]);
+      break;
+    case Field::Real:
+    case Field::Positive:
+      p = scan_double(token, limit, f.real[row]);
+      if (p != nullptr && f.kind == Field::Positive && !(f.real[row] > 0))
+        return nullptr;
+      break;
+    }
+    return p != nullptr && at_field_end(p) ? p : nullptr;
+  }
+
+  // Parses one line byte by byte and returns the start of the next line.
   const char *parse_line(const char *line, const char *limit, std::size_t row, std::size_t number) const {
     if (starts_item(line))
       fail(line, number,
@@ -262,26 +354,8 @@ private:
           fail(line, number,
                "expected " + std::to_string(columns_) + " columns, found " + std::to_string(f.column + k));
         const char *const token = p;
-        bool ok = true;
-        switch (f.kind) {
-        case Field::Skip:
-          p = field_end(p, limit);
-          break;
-        case Field::Id:
-          p = scan_integer(token, f.id[row]);
-          ok = p != nullptr && at_field_end(p);
-          break;
-        case Field::Int:
-          p = scan_integer(token, f.integer[row]);
-          ok = p != nullptr && at_field_end(p);
-          break;
-        case Field::Real:
-        case Field::Positive:
-          p = scan_double(token, limit, f.real[row]);
-          ok = p != nullptr && at_field_end(p) && (f.kind == Field::Real || f.real[row] > 0);
-          break;
-        }
-        if (!ok)
+        p = f.kind == Field::Skip ? field_end(p, limit) : read_value(f, token, limit, row);
+        if (p == nullptr)
           fail(line, number,
                "bad value '" + std::string(token, field_end(token, limit)) + "' in column " +
                    std::to_string(f.column + k + 1));
@@ -304,7 +378,8 @@ private:
 
   const LineReader &lines_;
   std::size_t announced_, columns_;
-  std::vector<Field> fields_;
+  std::vector<Field> fields_; // all columns, runs of skipped ones merged
+  std::vector<Field> values_; // the fields read
 };
 
 // The number of '\n' in [first, last): whole blocks in a loop the compiler vectorises, then the tail.
@@ -410,16 +485,24 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
       ++i;
       continue;
     }
-    // Parts of about equal size, estimated from the length of the first line; the last one takes the
-    // rest of the text.
+    // Parts that take about equally long, estimated from the length of the first line; the last one
+    // takes the rest of the text. Thread k > 0 first counts the lines of part k - 1, which takes about
+    // kCountCost of the time of parsing them (measured: 10^6 atoms, 2 threads), so its part is smaller.
+    constexpr double kCountCost = 0.25;
     const char *const first = text.data(), *const last = first + text.size();
     const auto line_length = static_cast<std::size_t>(std::find(first, last, '\n') - first) + 1;
     const std::size_t estimate = std::min(text.size(), rows * line_length);
     const std::size_t parts = std::clamp<std::size_t>(rows / kLinesPerThread, 1, threads);
+    std::vector<double> end_share(parts, 1); // the end of part k as a share of the text
+    for (std::size_t k = 1; k < parts; ++k)
+      end_share[k] = end_share[k - 1] + 1 - kCountCost * (end_share[k - 1] - (k > 1 ? end_share[k - 2] : 0));
     std::vector<const char *> start(parts + 1, last);
     start[0] = first;
-    for (std::size_t k = 1; k < parts; ++k)
-      start[k] = std::max(start[k - 1], std::find(first + estimate * k / parts, last, '\n') + 1);
+    for (std::size_t k = 1; k < parts; ++k) {
+      const auto offset =
+          static_cast<std::size_t>(static_cast<double>(estimate) * end_share[k - 1] / end_share.back());
+      start[k] = std::max(start[k - 1], std::find(first + offset, last, '\n') + 1);
+    }
     std::vector<std::promise<std::size_t>> counted(parts - 1); // lines of part k, from thread k + 1
     std::vector<std::shared_future<std::size_t>> counts;
     for (auto &promise : counted)

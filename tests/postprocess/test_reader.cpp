@@ -4,6 +4,7 @@
 #include "series.h"
 #include "synthetic.h"
 #include "test_util.h"
+#include "token_index.h"
 
 #include <cctype>
 #include <cerrno>
@@ -407,6 +408,79 @@ TEST(TextReader, SplitsFramesWhoseFirstAtomLineIsFarLongerOrShorterThanTheRest) 
       }
       EXPECT_FALSE(reader.next(g));
     }
+}
+
+TEST(TokenIndex, FindsTheFieldsAndLinesOfAByteByByteScan) {
+  // Random text of blanks, tabs, newlines, carriage returns, NULs and field bytes, at every alignment and
+  // length up to a block: index_tokens (AVX2 where the processor has it) and the portable kernel agree
+  // with a plain scan.
+  std::mt19937_64 rng(3);
+  const char alphabet[] = {' ', ' ', '\t', '\n', '\r', '\0', 'a', '1', '.', '-', 'e'};
+  std::uniform_int_distribution<std::size_t> pick(0, sizeof alphabet - 1), length(0, 3000);
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::size_t n = trial == 0 ? TokenIndex::kMaxBlock : length(rng);
+    std::string text(n + 64, 'x');
+    const std::size_t offset = trial % 64;
+    for (std::size_t k = 0; k < n; ++k)
+      text[offset + k] = alphabet[pick(rng)];
+    const char *block = text.data() + offset;
+    std::vector<std::uint32_t> starts, ends;
+    bool carriage_return = false;
+    const auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\n'; };
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!separator(block[k]) && (k == 0 || separator(block[k - 1])))
+        starts.push_back(static_cast<std::uint32_t>(k));
+      if (block[k] == '\n')
+        ends.push_back(static_cast<std::uint32_t>(k));
+      carriage_return = carriage_return || block[k] == '\r';
+    }
+    TokenIndex fast, portable;
+    index_tokens(block, n, fast);
+    index_tokens_portable(block, n, portable);
+    for (const TokenIndex *index : {&fast, &portable}) {
+      ASSERT_EQ(index->fields, starts.size()) << trial;
+      ASSERT_EQ(index->lines, ends.size()) << trial;
+      EXPECT_TRUE(std::equal(starts.begin(), starts.end(), index->field_starts.begin())) << trial;
+      EXPECT_TRUE(std::equal(ends.begin(), ends.end(), index->line_ends.begin())) << trial;
+      EXPECT_EQ(index->carriage_return, carriage_return) << trial;
+    }
+  }
+}
+
+TEST(TextReader, ReadsBlocksWithTabsRunsOfBlanksAndCarriageReturnsLikeSimpleLines) {
+  // 5000 atoms (several blocks of the block-wise parser) whose lines are split by runs of blanks and
+  // tabs, start or end with blanks, and in one stretch end in "\r\n"; a skipped column comes first.
+  const Frame f = lattice_frame(5000, 2, 1, 8);
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<int> blanks(1, 3), coin(0, 3);
+  const auto gap = [&] {
+    std::string g;
+    for (int k = blanks(rng); k > 0; --k)
+      g += coin(rng) == 0 ? '\t' : ' ';
+    return g;
+  };
+  std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n5000\nITEM: ATOMS vx id x y z radius\n";
+  char number[32];
+  const auto format = [&](double v) {
+    std::snprintf(number, sizeof number, "%.17g", v);
+    return std::string(number);
+  };
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    text += (coin(rng) == 0 ? gap() : "") + "0.5" + gap() + std::to_string(f.id[i]) + gap() + format(f.x[i]) +
+            gap() + format(f.y[i]) + gap() + format(f.z[i]) + gap() + format(f.radius[i]) +
+            (coin(rng) == 0 ? gap() : "") + (i >= 2000 && i < 2300 ? "\r\n" : "\n");
+  }
+  expect_same_particles(read_text(text).at(0), f, 0);
+  // An ITEM: line in place of an atom (here the skipped first column would not catch it).
+  const std::size_t line_1001 = [&] {
+    std::size_t at = text.find("ITEM: ATOMS");
+    for (int k = 0; k < 1001; ++k)
+      at = text.find('\n', at) + 1;
+    return at;
+  }();
+  text.replace(line_1001, text.find('\n', line_1001) - line_1001, "ITEM: 1 2 3 4 5");
+  EXPECT_EQ(error_of([&] { read_text(text); }),
+            "mem:1006: ITEM: ATOMS announced 5000 atoms, found 1000: 'ITEM: 1 2 3 4 5'");
 }
 
 struct BadInput {
