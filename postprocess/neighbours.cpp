@@ -143,14 +143,31 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   return cloud;
 }
 
+// Sorts the few particles found by one query, which come nearly sorted (the cells of a range hold their
+// points in particle order), where std::sort would spend more on its set-up.
+void insertion_sort(std::uint32_t *first, std::uint32_t *last) {
+  for (std::uint32_t *k = first; k != last; ++k) {
+    const std::uint32_t value = *k;
+    std::uint32_t *hole = k;
+    for (; hole != first && hole[-1] > value; --hole)
+      *hole = hole[-1];
+    *hole = value;
+  }
+}
+
 // Runs query(i, found) for every particle i on `threads` threads; a call leaves the particles j > i
 // paired with particle i at the front of `found` (a buffer of each thread) and returns their number.
 // Returns all pairs, sorted by i and then j.
 template <class Query> std::vector<Pair> collect_pairs(std::size_t n, unsigned threads, const Query &query) {
+  // Pairs are written through a pointer into room made ahead, kRoom pairs at a time (zeroed while in
+  // cache): push_back would store the vector's end after every pair.
+  constexpr std::size_t kRoom = 1 << 14;
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n / 4096 + 1)));
   std::vector<std::vector<Pair>> parts(threads);
   const auto work = [&](unsigned t) {
     std::vector<std::uint32_t> found;
+    std::vector<Pair> &part = parts[t];
+    std::size_t used = 0;
     const std::size_t begin = n * t / threads, end = n * (t + 1) / threads,
                       probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end; ++i) {
@@ -158,13 +175,17 @@ template <class Query> std::vector<Pair> collect_pairs(std::size_t n, unsigned t
       // the pairs of its first queries and then some (pages that stay unused are never touched): saves
       // the copies of a vector that grows by doubling.
       if (i == probe && probe > begin)
-        parts[t].reserve(parts[t].size() * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
+        part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
       const std::size_t count = query(static_cast<std::uint32_t>(i), found); // may resize `found`
-      const auto last = found.begin() + static_cast<std::ptrdiff_t>(count);
-      std::sort(found.begin(), last);
-      for (auto j = found.begin(); j != last; ++j)
-        parts[t].push_back({static_cast<std::uint32_t>(i), *j});
+      insertion_sort(found.data(), found.data() + count);
+      if (used + count > part.size())
+        part.resize(used + count + kRoom);
+      Pair *out = part.data() + used;
+      for (std::size_t k = 0; k < count; ++k)
+        out[k] = {static_cast<std::uint32_t>(i), found[k]};
+      used += count;
     }
+    part.resize(used);
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t)
@@ -259,13 +280,16 @@ NearKernel near_kernel() {
   return near_scalar;
 }
 
-// The points of a cloud sorted into a uniform grid of cubic cells of edge cutoff / kSplit (a little
-// more): a point within the cutoff of another lies at most kSplit cells away along each axis, also after
-// the rounding of the cell coordinates, which stays far below the margin for grids of at most 2^21
-// cells along an axis.
+// The points of a cloud sorted into a uniform grid of cells of edge cutoff / kSplit[d] along axis d (a
+// little more): a point within the cutoff of another lies at most kSplit[d] cells away along axis d, also
+// after the rounding of the cell coordinates, which stays far below the margin for grids of at most 2^21
+// cells along an axis. The cells of a row along x are consecutive in the sorted points, so a query reads
+// (2 kSplit[1] + 1) (2 kSplit[2] + 1) ranges: cells of the full cutoff across x make that 9 ranges of
+// ~8 points each for a dense packing (fewer, longer ranges cost less than the 25 short ones of cells of
+// cutoff / 2), and quarter cells along x keep each range within a quarter cutoff of the sphere.
 class Grid {
 public:
-  static constexpr int kSplit = 2;
+  static constexpr int kSplit[3] = {4, 1, 1};
 
   // Empty when the points fill their bounding box too sparsely for a grid (far outliers): then the
   // kd-tree is the better search.
@@ -284,10 +308,10 @@ public:
         hi[d] = r[d] > hi[d] ? r[d] : hi[d];
       }
     }
-    g.inverse_ = kSplit / (cutoff * (1 + kMargin));
     double cells = 1;
     for (int d = 0; d < 3; ++d) {
-      const double extent = (hi[d] - g.lo_[d]) * g.inverse_;
+      g.inverse_[d] = kSplit[d] / (cutoff * (1 + kMargin));
+      const double extent = (hi[d] - g.lo_[d]) * g.inverse_[d];
       if (!(extent < kMaxCellsPerAxis))
         return std::nullopt;
       g.dims_[d] = static_cast<std::ptrdiff_t>(extent) + 1;
@@ -317,6 +341,7 @@ public:
       g.z_[slot] = p.z[k];
       g.owner_[slot] = cloud.owner(k);
     }
+    g.find_window_highest();
     return g;
   }
 
@@ -324,23 +349,27 @@ public:
   // `found`; returns their number.
   std::size_t find(const double *q, std::uint32_t query, double radius2, NearKernel near,
                    std::vector<std::uint32_t> &found) const {
-    constexpr int kRows = (2 * kSplit + 1) * (2 * kSplit + 1);
+    constexpr int kRows = (2 * kSplit[1] + 1) * (2 * kSplit[2] + 1);
     std::ptrdiff_t first[3], last[3];
     for (int d = 0; d < 3; ++d) {
       const std::ptrdiff_t c = coordinate(q, d);
-      first[d] = std::max<std::ptrdiff_t>(0, c - kSplit);
-      last[d] = std::min(dims_[d] - 1, c + kSplit);
+      first[d] = std::max<std::ptrdiff_t>(0, c - kSplit[d]);
+      last[d] = std::min(dims_[d] - 1, c + kSplit[d]);
     }
-    // The cells of a row along x are consecutive in the sorted points.
+    // The cells of a row along x are consecutive in the sorted points. Rows of particles below `query`
+    // only are skipped: in a dump ordered in space (a lattice, LIGGGHTS' sorted atoms), about half.
     std::uint32_t begin[kRows], end[kRows];
     int rows = 0;
     std::size_t candidates = 0;
     for (std::ptrdiff_t z = first[2]; z <= last[2]; ++z)
-      for (std::ptrdiff_t y = first[1]; y <= last[1]; ++y, ++rows) {
+      for (std::ptrdiff_t y = first[1]; y <= last[1]; ++y) {
         const std::ptrdiff_t row = (z * dims_[1] + y) * dims_[0];
+        if (window_highest_[static_cast<std::size_t>(row + first[0])] <= query)
+          continue;
         begin[rows] = start_[static_cast<std::size_t>(row + first[0])];
         end[rows] = start_[static_cast<std::size_t>(row + last[0] + 1)];
         candidates += end[rows] - begin[rows];
+        ++rows;
       }
     if (found.size() < candidates + 3)
       found.resize(2 * candidates + 3);
@@ -349,19 +378,34 @@ public:
   }
 
 private:
+  // window_highest_[c]: the highest particle in cells c to c + 2 kSplit[0] (fewer at the end), at least
+  // that of any row of a query starting at cell c (which may end earlier, at the end of the grid's row).
+  void find_window_highest() {
+    constexpr std::size_t kWidth = 2 * kSplit[0] + 1;
+    const std::size_t cells = start_.size() - 1;
+    std::vector<std::uint32_t> highest(cells + kWidth - 1, 0);
+    for (std::size_t c = 0; c < cells; ++c)
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+        highest[c] = std::max(highest[c], owner_[k]);
+    window_highest_.resize(cells);
+    for (std::size_t c = 0; c < cells; ++c)
+      window_highest_[c] = *std::max_element(&highest[c], &highest[c] + kWidth);
+  }
+
   std::ptrdiff_t coordinate(const double *p, int d) const {
-    return std::min(dims_[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo_[d]) * inverse_));
+    return std::min(dims_[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo_[d]) * inverse_[d]));
   }
   std::ptrdiff_t cell_of(const double *p) const {
     return (coordinate(p, 2) * dims_[1] + coordinate(p, 1)) * dims_[0] + coordinate(p, 0);
   }
 
   double lo_[3] = {0, 0, 0};
-  double inverse_ = 0; // cells per length
+  double inverse_[3] = {0, 0, 0}; // cells per length
   std::ptrdiff_t dims_[3] = {1, 1, 1};
   std::vector<std::uint32_t> start_; // first sorted point of each cell, then the point count
   std::vector<double> x_, y_, z_;    // the points in cell order
   std::vector<std::uint32_t> owner_; // their particles
+  std::vector<std::uint32_t> window_highest_;
 };
 
 } // namespace
