@@ -28,6 +28,9 @@ target_compile_options(sinter_post_core PRIVATE ${SINTER_WARNINGS})
 # The loops of the atom-line parser start at cache-line boundaries: otherwise its speed depends on where
 # the linker happens to place it (the same object code parsed 15 % slower in one binary than in another).
 set_source_files_properties(dump_text.cpp PROPERTIES COMPILE_OPTIONS "-falign-functions=64;-falign-loops=64")
+# sqrt without errno (the distances are never negative): GCC otherwise keeps a call of sqrt for the error
+# case in the loops over the pairs, and around that call their sums live in memory, not in registers.
+set_source_files_properties(analysis.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB nanoflann::nanoflann
                                                Threads::Threads)
 

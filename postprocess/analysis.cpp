@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <type_traits>
 #include <utility>
 
 namespace sinter {
@@ -383,43 +384,58 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     // Sect. 3.2: population variance of the distances of the pairs fixed in the first frame.
     Stopwatch watch(times.variance);
     const double scale = options_.raw_variance ? 1 : 1 / mean_radius_;
-    const Box *ref_box = periodic_box(ref);
-    std::vector<int> pair_count(fields != nullptr ? n : 0, 0);
-    double s1 = 0, s2 = 0; // sums of (d - shift) and its square, shift = first frame's mean
-    std::size_t count = 0;
     // Over the pairs, with the gathered index of a reference index from `slot` (no lookup when the ids
-    // are those of the reference).
-    const auto sum_pairs = [&](const auto &slot) {
+    // are those of the reference): the sums of (d - shift) and its square, shift = first frame's mean.
+    // `periodic` is a constant, so that the loop of a free compact calls no function (Box::minimum_image)
+    // and its sums stay in registers.
+    const auto variance_of = [&](const auto &slot, auto periodic) {
+      const Box *pair_box = periodic ? box : nullptr;
+      double s1 = 0, s2 = 0;
+      std::size_t count = 0;
       for (const Pair &p : pairs_) {
         const std::uint32_t i = slot(p.i), j = slot(p.j);
         if (i == kAbsent || j == kAbsent)
           continue;
         double d[3];
-        separation(box, points.x, points.y, points.z, i, j, d);
-        const double distance = norm(d);
-        const double u = distance * scale - mean_distance0_;
+        separation(pair_box, points.x, points.y, points.z, i, j, d);
+        const double u = norm(d) * scale - mean_distance0_;
         s1 += u;
         s2 += u * u;
         ++count;
-        if (fields != nullptr) {
-          double d0[3];
-          separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), p.i, p.j, d0);
-          const double change = distance - norm(d0);
-          fields->distance_change[i] += change;
-          fields->distance_change[j] += change;
-          ++pair_count[i];
-          ++pair_count[j];
-        }
       }
+      const double c = static_cast<double>(count);
+      return count > 0 ? std::max(0.0, (s2 - s1 * s1 / c) / c) : kNaN;
+    };
+    // The mean change of the distances to the initial neighbours of each particle, in a pass of its own.
+    const auto distance_changes = [&](const auto &slot) {
+      const Box *ref_box = periodic_box(ref);
+      std::vector<int> pair_count(n, 0);
+      for (const Pair &p : pairs_) {
+        const std::uint32_t i = slot(p.i), j = slot(p.j);
+        if (i == kAbsent || j == kAbsent)
+          continue;
+        double d[3], d0[3];
+        separation(box, points.x, points.y, points.z, i, j, d);
+        separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), p.i, p.j, d0);
+        const double change = norm(d) - norm(d0);
+        fields->distance_change[i] += change;
+        fields->distance_change[j] += change;
+        ++pair_count[i];
+        ++pair_count[j];
+      }
+      for (std::size_t k = 0; k < n; ++k)
+        fields->distance_change[k] = pair_count[k] > 0 ? fields->distance_change[k] / pair_count[k] : kNaN;
+    };
+    const auto measure = [&](const auto &slot) {
+      m.variance =
+          box != nullptr ? variance_of(slot, std::true_type{}) : variance_of(slot, std::false_type{});
+      if (fields != nullptr)
+        distance_changes(slot);
     };
     if (same_ids_)
-      sum_pairs([](std::uint32_t r) { return r; });
+      measure([](std::uint32_t r) { return r; });
     else
-      sum_pairs([&](std::uint32_t r) { return slot_[r]; });
-    const double c = static_cast<double>(count);
-    m.variance = count > 0 ? std::max(0.0, (s2 - s1 * s1 / c) / c) : kNaN;
-    for (std::size_t k = 0; k < pair_count.size(); ++k)
-      fields->distance_change[k] = pair_count[k] > 0 ? fields->distance_change[k] / pair_count[k] : kNaN;
+      measure([&](std::uint32_t r) { return slot_[r]; });
   }
 
   {
@@ -471,12 +487,12 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
       double d[3];
       separation(box, points.x, points.y, points.z, p.i, p.j, d);
       const double reach = radius_[p.i] + radius_[p.j];
-      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach) {
-        ++contacts;
-        if (fields != nullptr) {
-          ++fields->coordination[p.i];
-          ++fields->coordination[p.j];
-        }
+      // Counted without a branch: about half of the candidates touch, in no predictable pattern.
+      const int contact = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
+      contacts += static_cast<std::size_t>(contact);
+      if (fields != nullptr) {
+        fields->coordination[p.i] += contact;
+        fields->coordination[p.j] += contact;
       }
     }
     m.coordination_mean = n > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(n) : kNaN;
