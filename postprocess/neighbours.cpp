@@ -1,5 +1,6 @@
 #include "neighbours.h"
 
+#include "cpu.h"
 #include "format.h"
 
 #include <nanoflann.hpp>
@@ -9,7 +10,6 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <numeric>
 #include <optional>
 #include <thread>
@@ -271,10 +271,10 @@ std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t quer
 using NearKernel = std::size_t (*)(const Candidates &, const double *, std::uint32_t, double,
                                    const std::uint32_t *, const std::uint32_t *, int, std::uint32_t *);
 
-// near_avx2 where the processor has AVX2 and SINTER_POST_SCALAR is not set (the tests run both).
+// near_avx2 where avx2_enabled() (the tests run both).
 NearKernel near_kernel() {
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx2") && std::getenv("SINTER_POST_SCALAR") == nullptr)
+  if (avx2_enabled())
     return near_avx2;
 #endif
   return near_scalar;
