@@ -1,5 +1,6 @@
 #include "analysis.h"
 
+#include "parallel.h"
 #include "volume.h"
 
 #include <algorithm>
@@ -21,6 +22,23 @@ constexpr double kDegree = 180 / 3.14159265358979323846;
 constexpr double kNegligible = 1e-6;
 // Skin of the contact candidate list, in mean radii: larger means fewer searches, more pairs to test.
 constexpr double kSkin = 0.5;
+
+// The count, sum and sum of squares of values, for their mean and variance.
+struct Moments {
+  std::size_t count = 0;
+  double sum = 0, squares = 0;
+  void add(double u) {
+    ++count;
+    sum += u;
+    squares += u * u;
+  }
+  Moments &operator+=(const Moments &other) {
+    count += other.count;
+    sum += other.sum;
+    squares += other.squares;
+    return *this;
+  }
+};
 
 class Stopwatch {
 public:
@@ -390,21 +408,21 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     // and its sums stay in registers.
     const auto variance_of = [&](const auto &slot, auto periodic) {
       const Box *pair_box = periodic ? box : nullptr;
-      double s1 = 0, s2 = 0;
-      std::size_t count = 0;
-      for (const Pair &p : pairs_) {
-        const std::uint32_t i = slot(p.i), j = slot(p.j);
-        if (i == kAbsent || j == kAbsent)
-          continue;
-        double d[3];
-        separation(pair_box, points.x, points.y, points.z, i, j, d);
-        const double u = norm(d) * scale - mean_distance0_;
-        s1 += u;
-        s2 += u * u;
-        ++count;
-      }
-      const double c = static_cast<double>(count);
-      return count > 0 ? std::max(0.0, (s2 - s1 * s1 / c) / c) : kNaN;
+      const Moments sums =
+          chunked_sum<Moments>(pairs_.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
+            Moments part;
+            for (std::size_t k = begin; k < end; ++k) {
+              const std::uint32_t i = slot(pairs_[k].i), j = slot(pairs_[k].j);
+              if (i == kAbsent || j == kAbsent)
+                continue;
+              double d[3];
+              separation(pair_box, points.x, points.y, points.z, i, j, d);
+              part.add(norm(d) * scale - mean_distance0_);
+            }
+            return part;
+          });
+      const double c = static_cast<double>(sums.count);
+      return sums.count > 0 ? std::max(0.0, (sums.squares - sums.sum * sums.sum / c) / c) : kNaN;
     };
     // The mean change of the distances to the initial neighbours of each particle, in a pass of its own.
     const auto distance_changes = [&](const auto &slot) {
@@ -447,33 +465,34 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
       fields->displacement.resize(3 * n);
       fields->theta_deg.assign(n, kNaN);
     }
-    double sum = 0;
-    std::size_t count = 0;
     const std::optional<RigidMotion> rigid =
         options_.remove_rotation ? std::optional<RigidMotion>(RigidMotion(points, ref, gathered_))
                                  : std::nullopt;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t r = gathered_[k];
-      double x[3] = {points.x[k], points.y[k], points.z[k]};
-      if (rigid)
-        rigid->undo(x, x);
-      double d[3] = {x[0] - ref.x[r], x[1] - ref.y[r], x[2] - ref.z[r]};
-      if (wrapped != nullptr)
-        wrapped->minimum_image(d[0], d[1], d[2]);
-      const double v[3] = {centre_[0] - ref.x[r], centre_[1] - ref.y[r], centre_[2] - ref.z[r]};
-      if (fields != nullptr)
-        std::copy(d, d + 3, &fields->displacement[3 * k]);
-      if (!(norm(d) > negligible && norm(v) > negligible))
-        continue;
-      const double cross[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2],
-                               d[0] * v[1] - d[1] * v[0]};
-      const double theta = std::atan2(norm(cross), d[0] * v[0] + d[1] * v[1] + d[2] * v[2]) * kDegree;
-      sum += theta;
-      ++count;
-      if (fields != nullptr)
-        fields->theta_deg[k] = theta;
-    }
-    m.theta_mean_deg = count > 0 ? sum / static_cast<double>(count) : kNaN;
+    const Moments angles = chunked_sum<Moments>(n, options_.threads, [&](std::size_t begin, std::size_t end) {
+      Moments part;
+      for (std::size_t k = begin; k < end; ++k) {
+        const std::uint32_t r = gathered_[k];
+        double x[3] = {points.x[k], points.y[k], points.z[k]};
+        if (rigid)
+          rigid->undo(x, x);
+        double d[3] = {x[0] - ref.x[r], x[1] - ref.y[r], x[2] - ref.z[r]};
+        if (wrapped != nullptr)
+          wrapped->minimum_image(d[0], d[1], d[2]);
+        const double v[3] = {centre_[0] - ref.x[r], centre_[1] - ref.y[r], centre_[2] - ref.z[r]};
+        if (fields != nullptr)
+          std::copy(d, d + 3, &fields->displacement[3 * k]);
+        if (!(norm(d) > negligible && norm(v) > negligible))
+          continue;
+        const double cross[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2],
+                                 d[0] * v[1] - d[1] * v[0]};
+        const double theta = std::atan2(norm(cross), d[0] * v[0] + d[1] * v[1] + d[2] * v[2]) * kDegree;
+        part.add(theta);
+        if (fields != nullptr)
+          fields->theta_deg[k] = theta;
+      }
+      return part;
+    });
+    m.theta_mean_deg = angles.count > 0 ? angles.sum / static_cast<double>(angles.count) : kNaN;
   }
 
   {
@@ -482,19 +501,27 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     const double max_radius = n > 0 ? *std::max_element(radius_, radius_ + n) : 0;
     if (!candidates_still_cover(points, box, now, 2 * max_radius))
       build_candidates(frame, points, box, 2 * max_radius);
-    std::size_t contacts = 0;
-    for (const Pair &p : candidates_.pairs) {
-      double d[3];
-      separation(box, points.x, points.y, points.z, p.i, p.j, d);
-      const double reach = radius_[p.i] + radius_[p.j];
-      // Counted without a branch: about half of the candidates touch, in no predictable pattern.
-      const int contact = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
-      contacts += static_cast<std::size_t>(contact);
-      if (fields != nullptr) {
-        fields->coordination[p.i] += contact;
-        fields->coordination[p.j] += contact;
-      }
-    }
+    const std::vector<Pair> &candidates = candidates_.pairs;
+    // One thread with per-particle fields: a contact adds to two of them.
+    const unsigned threads = fields != nullptr ? 1 : options_.threads;
+    const std::size_t contacts =
+        chunked_sum<std::size_t>(candidates.size(), threads, [&](std::size_t begin, std::size_t end) {
+          std::size_t part = 0;
+          for (std::size_t k = begin; k < end; ++k) {
+            const Pair &p = candidates[k];
+            double d[3];
+            separation(box, points.x, points.y, points.z, p.i, p.j, d);
+            const double reach = radius_[p.i] + radius_[p.j];
+            // Counted without a branch: about half of the candidates touch, in no predictable pattern.
+            const int contact = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
+            part += static_cast<std::size_t>(contact);
+            if (fields != nullptr) {
+              fields->coordination[p.i] += contact;
+              fields->coordination[p.j] += contact;
+            }
+          }
+          return part;
+        });
     m.coordination_mean = n > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(n) : kNaN;
   }
 

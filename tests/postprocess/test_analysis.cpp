@@ -498,5 +498,43 @@ TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
             "f.vtp: step 0: --volume box needs the box bounds, which this frame lacks");
 }
 
+TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
+  // 50000 particles (many chunks of the threaded sums) that shrink and move at random: the same numbers,
+  // bit for bit, on 1, 2 and 3 threads, and the mean angle of a plain loop over acos.
+  Frame first = lattice_frame(50000, 1.9, 1, 21);
+  const auto c = centroid(first);
+  Frame later = shrunk(first, 0.95, c.data(), 10);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (std::size_t i = 0; i < later.size(); ++i) {
+    later.x[i] += jitter(rng);
+    later.y[i] += jitter(rng);
+    later.z[i] += jitter(rng);
+  }
+  std::vector<FrameMetrics> metrics;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    AnalysisOptions options;
+    options.threads = threads;
+    Analysis a(first, options);
+    analyse(a, first);
+    metrics.push_back(analyse(a, later));
+  }
+  for (const FrameMetrics &m : metrics) {
+    EXPECT_EQ(m.variance, metrics[0].variance);
+    EXPECT_EQ(m.theta_mean_deg, metrics[0].theta_mean_deg);
+    EXPECT_EQ(m.coordination_mean, metrics[0].coordination_mean);
+  }
+  double sum = 0;
+  for (std::size_t i = 0; i < later.size(); ++i) {
+    const double d[3] = {later.x[i] - first.x[i], later.y[i] - first.y[i], later.z[i] - first.z[i]};
+    const double v[3] = {c[0] - first.x[i], c[1] - first.y[i], c[2] - first.z[i]};
+    const double cosine =
+        (d[0] * v[0] + d[1] * v[1] + d[2] * v[2]) /
+        std::sqrt((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    sum += std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / std::acos(-1.0);
+  }
+  EXPECT_NEAR(metrics[0].theta_mean_deg, sum / static_cast<double>(later.size()), 1e-9);
+}
+
 } // namespace
 } // namespace sinter::test
