@@ -75,7 +75,8 @@ struct Layout {
   bool images() const { return image_column[0] || image_column[1] || image_column[2]; }
 };
 
-Layout make_layout(std::string_view names, const LineReader &lines, std::string_view line) {
+// `box`: the frame's box bounds, if read before the ATOMS header.
+Layout make_layout(std::string_view names, const LineReader &lines, std::string_view line, const Box *box) {
   Layout layout;
   std::array<bool, static_cast<int>(Column::Diameter) + 1> seen{};
   std::vector<std::string_view> all;
@@ -101,7 +102,10 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
     if (!has(plain[d]) && !has(unwrapped[d]))
       lines.fail(std::string("no '") + axis[d] + "' or '" + axis[d] + "u' column", line);
     layout.unwrapped_column[d] = has(unwrapped[d]);
-    layout.image_column[d] = !has(unwrapped[d]) && has(image[d]);
+    // Image flags count only along periodic axes (LAMMPS keeps them 0 along the others): skipped there.
+    if (!has(unwrapped[d]) && has(image[d]) && box == nullptr)
+      lines.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
+    layout.image_column[d] = !has(unwrapped[d]) && has(image[d]) && box->periodic[d];
   }
   if (!has(Column::Radius) && !has(Column::Diameter))
     lines.fail("no 'radius' or 'diameter' column", line);
@@ -488,7 +492,7 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     // Parts that take about equally long, estimated from the length of the first line; the last one
     // takes the rest of the text. Thread k > 0 first counts the lines of part k - 1, which takes about
     // kCountCost of the time of parsing them (measured: 10^6 atoms, 2 threads), so its part is smaller.
-    constexpr double kCountCost = 0.25;
+    constexpr double kCountCost = 0.3;
     const char *const first = text.data(), *const last = first + text.size();
     const auto line_length = static_cast<std::size_t>(std::find(first, last, '\n') - first) + 1;
     const std::size_t estimate = std::min(text.size(), rows * line_length);
@@ -598,9 +602,7 @@ bool TextDumpReader::next(Frame &frame) {
     } else if (header.substr(0, 5) == "ATOMS" && (header.size() == 5 || is_space(header[5]))) {
       if (natoms < 0)
         lines_.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS", line);
-      const Layout layout = make_layout(header.substr(5), lines_, line);
-      if (layout.images() && !frame.box)
-        lines_.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
+      const Layout layout = make_layout(header.substr(5), lines_, line, frame.box ? &*frame.box : nullptr);
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
       return true;
     } else {

@@ -7,8 +7,8 @@
 namespace sinter {
 
 // Columns are mapped by the names in the `ITEM: ATOMS` header: id; xu yu zu, or x y z (unwrapped with
-// ix iy iz when present); radius or diameter; optional type. Other columns and unknown ITEM: sections
-// are skipped. Any malformed or truncated input throws InputError naming file, line and text.
+// ix iy iz along periodic axes when present); radius or diameter; optional type. Other columns and unknown
+// ITEM: sections are skipped. Any malformed or truncated input throws InputError naming file, line and text.
 class TextDumpReader {
 public:
   // `threads`: threads parsing the atom lines of big frames.

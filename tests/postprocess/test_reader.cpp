@@ -276,6 +276,17 @@ TEST(TextReader, UnwrapsWithImageFlagsInPeriodicBoxes) {
   EXPECT_GT(outside, 0); // the test really exercised the image flags
 }
 
+TEST(TextReader, IgnoresImageFlagsAlongNonPeriodicAxes) {
+  const Frame f =
+      read_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff sm\n0 10\n0 10\n0 "
+                "10\nITEM: ATOMS id x y z ix iy iz radius\n1 1 2 3 1 -1 2 0.5\n")
+          .at(0);
+  EXPECT_EQ(f.x[0], 11);
+  EXPECT_EQ(f.y[0], 2);
+  EXPECT_EQ(f.z[0], 3);
+  EXPECT_TRUE(f.unwrapped);
+}
+
 TEST(TextReader, UnwrapsTriclinicBoxesWithTilt) {
   const std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
                            "ITEM: BOX BOUNDS xy xz yz pp pp pp\n"
