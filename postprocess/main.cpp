@@ -139,7 +139,7 @@ int run(int argc, char **argv) {
   app.add_flag("--timing", timing,
                "print the seconds of each step (first frame, later frames) to standard error");
   app.add_option("--threads", options.threads,
-                 "threads for parsing and the neighbour search (default: cores)")
+                 "threads for parsing, the neighbour search and the measures (default: cores)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
