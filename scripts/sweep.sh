@@ -17,7 +17,7 @@
 #                                   sudden event can move a particle further in one step: the solver's own
 #                                   refusal (maxDisplacement) is set to 1 radius; RUN/dt.csv logs every step.
 #                                   A run that loses more than 1 % of its spheres that way is redone once
-#                                   with displacement 0.002 (first attempt kept as RUN.coarse)
+#                                   with displacement 0.002 (first attempt kept as RUN.coarse); see --retry
 #                          massive  inertia, integrated without numerical lag: fix sinter/implicit with
 #                                   beta = 1e19 for every case (one beta for all, as in the paper), fixed
 #                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
@@ -36,6 +36,9 @@
 #                                   where c dt / m > 2)
 #                          paper    beta = 1e12, dt = 1 s (the paper's), implicit dashpot (explicit is unstable
 #                                   at once), default maxOverlapChange 1 (which stops it); capped at 400000 steps
+#     --retry            massless and paperbeta: a step that would move a particle more than 0.05 radii is
+#                          solved again with half the time step (fix sinter/implicit retry yes,
+#                          maxDisplacement 0.05) instead of the solver's refusal at 1 radius
 #     --jobs N           LIGGGHTS processes side by side (default: number of cores)
 #     --results DIR      default results/ in the repository (gitignored)
 #     --dry-run          list the runs, run nothing
@@ -136,7 +139,7 @@ if [[ ${1:-} == --job ]]; then
 fi
 
 # ---------------------------------------------------------------- options
-quick="" regimes=massless,massive jobs=$(nproc) results=$root/results dry="" figures=()
+quick="" regimes=massless,massive jobs=$(nproc) results=$root/results dry="" retry="" figures=()
 while (($#)); do
   case $1 in
     --quick) quick=1 ;;
@@ -144,6 +147,7 @@ while (($#)); do
     --jobs) jobs=$2; shift ;;
     --results) results=$2; shift ;;
     --dry-run) dry=1 ;;
+    --retry) retry=1 ;;
     --retry-failed) export SWEEP_RETRY=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     fig3|fig4|fig5|fig6|fig7|fig8|fig9|fig10|fig11|fig12|fig13) figures+=("$1") ;;
@@ -194,7 +198,7 @@ done
 
 # time step and mass scaling of a regime for radius R [m] and temperature T [K] (see the header)
 regime_args() { # REGIME R T
-  awk -v reg="$1" -v R="$2" -v T="$3" -v every="$every" -v endDens="$endDens" 'BEGIN {
+  awk -v reg="$1" -v R="$2" -v T="$3" -v every="$every" -v endDens="$endDens" -v retry="$retry" 'BEGIN {
     kB = 1.380649e-23; Rgas = 8.314462618
     db = 1.18e-29 * 5.12e-15 * exp(-1.05e5 / (Rgas * T)) / (kB * T)
     db0 = 1.18e-29 * 5.12e-15 * exp(-1.05e5 / (Rgas * 1323.15)) / (kB * 1323.15)
@@ -211,7 +215,7 @@ regime_args() { # REGIME R T
     if (reg == "massive") beta = 1e19
     if (reg == "massless" || reg == "paperbeta") {
       beta = reg == "paperbeta" ? 1e12 : 1
-      extra = extra sprintf(" -var timestepping adaptive -var dtMax %.6g -var dtMin %.6g -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.01 -var maxDisplacement 1", dt, dt * 1e-8)
+      extra = extra sprintf(" -var timestepping adaptive -var dtMax %.6g -var dtMin %.6g -var neckChange 0.3 -var neckFloor 0.2 -var displacement 0.01 %s", dt, dt * 1e-8, retry ? "-var maxDisplacement 0.05 -var retry yes" : "-var maxDisplacement 1")
       dt = dt / 4096
     }
     printf "-var dt %.6g -var beta %.6g -var integrator %s -var maxSteps %d -var checkEvery %d -var endDensification %s -var maxOverlapChange %g%s\n", dt, beta, integ, maxs, ev, endDens, moc, extra
