@@ -482,6 +482,16 @@ TEST(TextReader, ReadsBlocksWithTabsRunsOfBlanksAndCarriageReturnsLikeSimpleLine
             (coin(rng) == 0 ? gap() : "") + (i >= 2000 && i < 2300 ? "\r\n" : "\n");
   }
   expect_same_particles(read_text(text).at(0), f, 0);
+  // A line longer than a block in the middle (it is read on its own).
+  std::string long_line = text;
+  const std::size_t line_3001 = [&] {
+    std::size_t at = long_line.find("ITEM: ATOMS");
+    for (int k = 0; k < 3001; ++k)
+      at = long_line.find('\n', at) + 1;
+    return at;
+  }();
+  long_line.insert(long_line.find(' ', line_3001 + 1), std::string(40000, ' '));
+  expect_same_particles(read_text(long_line).at(0), f, 0);
   // An ITEM: line in place of an atom (here the skipped first column would not catch it).
   const std::size_t line_1001 = [&] {
     std::size_t at = text.find("ITEM: ATOMS");
