@@ -14,10 +14,12 @@
 #                                   (nearly free mechanisms: loose packings, eta = 0, some packings at the
 #                                   start); the run starts at DT/4096 and doubles the step up to DT. The
 #                                   bound acts on the next step (it judges the last step's velocities), so a
-#                                   sudden event can move a particle further in one step: the solver's own
-#                                   refusal (maxDisplacement) is set to 1 radius; RUN/dt.csv logs every step.
-#                                   A run that loses more than 1 % of its spheres that way is redone once
-#                                   with displacement 0.002 (first attempt kept as RUN.coarse); see --retry
+#                                   sudden event can move a particle further in one step: such a step is
+#                                   solved again with half the step until no particle moves more than 0.05
+#                                   radii (fix sinter/implicit retry yes, maxDisplacement 0.05; see
+#                                   --no-retry); RUN/dt.csv logs every step. A run that still loses more
+#                                   than 1 % of its spheres is redone once with displacement 0.002 (first
+#                                   attempt kept as RUN.coarse)
 #                          massive  inertia, integrated without numerical lag: fix sinter/implicit with
 #                                   beta = 1e19 for every case (one beta for all, as in the paper), fixed
 #                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
@@ -36,9 +38,8 @@
 #                                   where c dt / m > 2)
 #                          paper    beta = 1e12, dt = 1 s (the paper's), implicit dashpot (explicit is unstable
 #                                   at once), default maxOverlapChange 1 (which stops it); capped at 400000 steps
-#     --retry            massless and paperbeta: a step that would move a particle more than 0.05 radii is
-#                          solved again with half the time step (fix sinter/implicit retry yes,
-#                          maxDisplacement 0.05) instead of the solver's refusal at 1 radius
+#     --no-retry         massless and paperbeta without the retried steps, as the sweeps in docs/results.md
+#                          were run: the solver refuses a step only when a particle would move 1 radius
 #     --jobs N           LIGGGHTS processes side by side (default: number of cores)
 #     --results DIR      default results/ in the repository (gitignored)
 #     --dry-run          list the runs, run nothing
@@ -139,7 +140,7 @@ if [[ ${1:-} == --job ]]; then
 fi
 
 # ---------------------------------------------------------------- options
-quick="" regimes=massless,massive jobs=$(nproc) results=$root/results dry="" retry="" figures=()
+quick="" regimes=massless,massive jobs=$(nproc) results=$root/results dry="" retry=1 figures=()
 while (($#)); do
   case $1 in
     --quick) quick=1 ;;
@@ -147,7 +148,7 @@ while (($#)); do
     --jobs) jobs=$2; shift ;;
     --results) results=$2; shift ;;
     --dry-run) dry=1 ;;
-    --retry) retry=1 ;;
+    --no-retry) retry="" ;;
     --retry-failed) export SWEEP_RETRY=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     fig3|fig4|fig5|fig6|fig7|fig8|fig9|fig10|fig11|fig12|fig13) figures+=("$1") ;;
