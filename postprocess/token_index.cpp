@@ -3,6 +3,7 @@
 #include "cpu.h"
 
 #include <algorithm>
+#include <cstring>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -19,13 +20,46 @@ struct ChunkMasks {
   std::uint64_t carriage_return = 0;
 };
 
-// The masks of the `size` (at most 64) bytes at `p`; the bytes beyond count as separators, so that no
-// field starts there.
+// 0x80 in each byte of `w` that equals `c`, 0 in the others (exact: no borrow crosses a byte).
+std::uint64_t bytes_equal(std::uint64_t w, char c) {
+  constexpr std::uint64_t kLow7 = 0x7f7f7f7f7f7f7f7f;
+  const std::uint64_t x = w ^ (0x0101010101010101 * static_cast<unsigned char>(c));
+  return ~(((x & kLow7) + kLow7) | x) & ~kLow7;
+}
+
+// 0x80 in each byte of `w` below 33 (at most ' '), 0 in the others (exact): below 0x80, (b | 0x80) - 33
+// keeps the high bit exactly when b >= 33 and borrows from no other byte; bytes from 0x80 on have it set.
+std::uint64_t bytes_below_33(std::uint64_t w) {
+  constexpr std::uint64_t kHigh = 0x8080808080808080;
+  return ~((((w | kHigh) - 0x2121212121212121) & kHigh) | w) & kHigh;
+}
+
+// The 0x80 flags of the 8 bytes of a word as 8 bits, the first byte lowest: the multiplication moves the
+// flag of byte k to bit 56 + k, and nothing else reaches bits 56-63.
+std::uint64_t flag_bits(std::uint64_t flags) { return ((flags >> 7) * 0x0102040810204080) >> 56; }
+
+// The masks of the `size` (at most 64) bytes at `p`, 8 bytes at a time in words where it can; the bytes
+// beyond count as separators, so that no field starts there.
 ChunkMasks masks_portable(const char *p, std::size_t size) {
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the first byte of a word is its lowest");
   ChunkMasks m;
+  std::size_t k = 0;
+  for (; size - k >= 8; k += 8) {
+    std::uint64_t w = 0;
+    std::memcpy(&w, p + k, 8);
+    const std::uint64_t newline = bytes_equal(w, '\n');
+    std::uint64_t separator = bytes_equal(w, ' ') | newline, carriage_return = 0;
+    if (bytes_below_33(w) != separator) { // a tab, '\r' or another control character: rare
+      separator |= bytes_equal(w, '\t');
+      carriage_return = bytes_equal(w, '\r');
+    }
+    m.separator |= flag_bits(separator) << k;
+    m.newline |= flag_bits(newline) << k;
+    m.carriage_return |= flag_bits(carriage_return) << k;
+  }
   if (size < 64)
-    m.separator = ~std::uint64_t{0} << size;
-  for (std::size_t k = 0; k < size; ++k) {
+    m.separator |= ~std::uint64_t{0} << size;
+  for (; k < size; ++k) {
     const char c = p[k];
     const std::uint64_t bit = std::uint64_t{1} << k;
     m.separator |= c == ' ' || c == '\t' || c == '\n' ? bit : 0;
@@ -77,9 +111,11 @@ inline void add_chunk(const ChunkMasks &m, std::uint32_t base, std::uint64_t &pr
   index.carriage_return = index.carriage_return || m.carriage_return != 0;
 }
 
-#if defined(__x86_64__)
-constexpr std::size_t kPrefetchDistance = 2048; // bytes ahead (a hint: reading beyond the text is harmless)
+// How far ahead the text is prefetched (a hint: beyond the text it is harmless). The processor's
+// prefetcher alone falls behind: the file was read at half the memory bandwidth.
+constexpr std::size_t kPrefetchDistance = 2048;
 
+#if defined(__x86_64__)
 [[gnu::target("avx2")]] inline std::uint64_t byte_mask(__m256i low, __m256i high) {
   return static_cast<std::uint32_t>(_mm256_movemask_epi8(low)) |
          std::uint64_t{static_cast<std::uint32_t>(_mm256_movemask_epi8(high))} << 32;
@@ -93,8 +129,7 @@ constexpr std::size_t kPrefetchDistance = 2048; // bytes ahead (a hint: reading 
   std::uint64_t previous_separator = 1;
   std::size_t offset = 0;
   for (; size - offset >= 64; offset += 64) {
-    // The processor's prefetcher alone falls behind: the file is read at half the memory bandwidth.
-    _mm_prefetch(text + offset + kPrefetchDistance, _MM_HINT_T0);
+    __builtin_prefetch(text + offset + kPrefetchDistance);
     const __m256i low = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(text + offset)),
                   high = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(text + offset + 32));
     const __m256i newline_low = _mm256_cmpeq_epi8(low, newline),
@@ -131,9 +166,11 @@ Indexer best_indexer() {
 void index_tokens_portable(const char *text, std::size_t size, TokenIndex &index) {
   prepare(size, index);
   std::uint64_t previous_separator = 1;
-  for (std::size_t offset = 0; offset < size; offset += 64)
+  for (std::size_t offset = 0; offset < size; offset += 64) {
+    __builtin_prefetch(text + offset + kPrefetchDistance);
     add_chunk(masks_portable(text + offset, std::min<std::size_t>(64, size - offset)),
               static_cast<std::uint32_t>(offset), previous_separator, index);
+  }
 }
 
 void index_tokens(const char *text, std::size_t size, TokenIndex &index) {

@@ -422,11 +422,13 @@ TEST(TextReader, SplitsFramesWhoseFirstAtomLineIsFarLongerOrShorterThanTheRest) 
 }
 
 TEST(TokenIndex, FindsTheFieldsAndLinesOfAByteByByteScan) {
-  // Random text of blanks, tabs, newlines, carriage returns, NULs and field bytes, at every alignment and
-  // length up to a block: index_tokens (AVX2 where the processor has it) and the portable kernel agree
-  // with a plain scan.
+  // Random text of blanks, tabs, newlines, carriage returns, NULs, other control and field bytes, at every
+  // alignment and length up to a block: index_tokens (AVX2 where the processor has it) and the portable
+  // kernel agree with a plain scan.
   std::mt19937_64 rng(3);
-  const char alphabet[] = {' ', ' ', '\t', '\n', '\r', '\0', 'a', '1', '.', '-', 'e'};
+  // (with the bytes next to ' ' and the high ones, for the word-wise comparisons of the portable kernel)
+  const char alphabet[] = {' ',    ' ',    '\t',   '\n', '\r', '\0', '\x1f', '!',
+                           '\x7f', '\xc3', '\xff', 'a',  '1',  '.',  '-',    'e'};
   std::uniform_int_distribution<std::size_t> pick(0, sizeof alphabet - 1), length(0, 3000);
   for (int trial = 0; trial < 400; ++trial) {
     const std::size_t n = trial == 0 ? TokenIndex::kMaxBlock : length(rng);
