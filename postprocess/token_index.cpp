@@ -20,7 +20,8 @@ struct ChunkMasks {
   std::uint64_t carriage_return = 0;
 };
 
-// 0x80 in each byte of `w` that equals `c`, 0 in the others (exact: no borrow crosses a byte).
+// 0x80 in each byte of `w` that equals `c`, 0 in the others (exact: (x & 0x7f) + 0x7f never carries out
+// of its byte).
 std::uint64_t bytes_equal(std::uint64_t w, char c) {
   constexpr std::uint64_t kLow7 = 0x7f7f7f7f7f7f7f7f;
   const std::uint64_t x = w ^ (0x0101010101010101 * static_cast<unsigned char>(c));
