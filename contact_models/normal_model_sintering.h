@@ -50,7 +50,7 @@ public:
 
     const double dt = update->dt;
     const double pair_mobility = 1.0 / sidata.meff; // a wall's meff is the sphere's mass
-    const double mobility = pair_mobility * state_.contacts.sharing(sidata.i, sidata.j, sidata.is_wall);
+    const double mobility = state_.contacts.mobility(pair_mobility, sidata.i, sidata.j, sidata.is_wall);
     if (state_.unstable(dashpot, dt, mobility))
       liggghts::reportUnstableDashpot(
           lmp, "normal", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,

@@ -5,7 +5,6 @@
 #ifndef SINTERING_LIGGGHTS_H
 #define SINTERING_LIGGGHTS_H
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -79,8 +78,11 @@ public:
   void connect();
   void count(); // pair model only: loops over the pair's neighbour list, then communicates
   double at(int atom) const { return fix_ ? fix_->vector_atom[atom] : 0.0; }
-  // Contacts sharing the mass of the contact of i with j (a wall contact counts as one more of i's).
-  double sharing(int i, int j, bool wall) const { return wall ? at(i) + 1.0 : std::max({at(i), at(j), 1.0}); }
+  // contactMobility of the contact of i with j (a wall contact counts as one more of i's contacts).
+  double mobility(double pair_mobility, int i, int j, bool wall) const {
+    return wall ? contactMobility(pair_mobility, at(i) + 1.0, 1.0)
+                : contactMobility(pair_mobility, at(i), at(j));
+  }
 
 private:
   LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;

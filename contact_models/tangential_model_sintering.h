@@ -53,7 +53,7 @@ public:
     const double dt = update->dt;
     const double sliding = wall ? sphereSlidingMobility(sidata.mi, sidata.radi, lever)
                                 : slidingMobility(sidata.mi, sidata.radi, sidata.mj, sidata.radj, lever);
-    const double mobility = sliding * state_.contacts.sharing(sidata.i, sidata.j, wall);
+    const double mobility = state_.contacts.mobility(sliding, sidata.i, sidata.j, wall);
     if (state_.unstable(dashpot, dt, mobility))
       reportUnstable(sidata, dashpot, dt, mobility);
     const double gain = dashpot * state_.gain(dashpot, dt, mobility);
