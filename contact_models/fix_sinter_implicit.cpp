@@ -34,6 +34,11 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
                        (key + " = " + value + " is outside the accepted range [0, inf)").c_str());
     return number;
   };
+  auto readYesNo = [&](const std::string &key, const std::string &value) {
+    if (value != "yes" && value != "no")
+      error->fix_error(FLERR, this, (key + " = " + value + " is not one of yes, no").c_str());
+    return value == "yes";
+  };
   for (int k = 3; k < narg; k += 2) {
     if (k + 1 >= narg)
       error->fix_error(FLERR, this, (std::string("missing value after '") + arg[k] + "'").c_str());
@@ -57,13 +62,9 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
     } else if (key == "maxDisplacement") {
       max_displacement_ = readNonNegative(key, value);
     } else if (key == "neckAveraging") {
-      if (value != "yes" && value != "no")
-        error->fix_error(FLERR, this, ("neckAveraging = " + value + " is not one of yes, no").c_str());
-      neck_averaging_ = value == "yes";
+      neck_averaging_ = readYesNo(key, value);
     } else if (key == "retry") {
-      if (value != "yes" && value != "no")
-        error->fix_error(FLERR, this, ("retry = " + value + " is not one of yes, no").c_str());
-      retry_ = value == "yes";
+      retry_ = readYesNo(key, value);
     } else if (key == "maxOverlapChange") {
       max_overlap_change_ = readNonNegative(key, value);
     } else {
