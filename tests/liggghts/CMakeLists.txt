@@ -187,6 +187,9 @@ foreach(pair "adapt_tolerance;fix bad all sinter/adapt neckChange 0 dtMin 1 dtMa
         "adapt_missing;fix bad all sinter/adapt neckChange 0.01;needs neckChange, dtMin and dtMax"
         "implicit_tolerance;fix bad all sinter/implicit tolerance 2;tolerance = 2 is outside the accepted range \\(0, 1\\)"
         "implicit_preconditioner;fix bad all sinter/implicit preconditioner ilu;preconditioner = ilu is not one of mass, jacobi"
+        "implicit_retry;fix bad all sinter/implicit retry maybe;retry = maybe is not one of yes, no"
+        "implicit_neck_averaging;fix bad all sinter/implicit neckAveraging 1;neckAveraging = 1 is not one of yes, no"
+        "implicit_max_displacement;fix bad all sinter/implicit maxDisplacement -1;maxDisplacement = -1 is outside the accepted range \\[0, inf\\)"
         "implicit_group;group one id 1\nfix bad one sinter/implicit;must be applied to group all")
   list(GET pair 0 name)
   list(GET pair 1 line)
