@@ -1,5 +1,6 @@
 #include "dump_text.h"
 
+#include "byte_words.h"
 #include "parse_number.h"
 #include "token_index.h"
 
@@ -203,17 +204,11 @@ const char *skip_blanks(const char *p) {
 // The end of the field that starts at `p`, in text readable up to `limit`: 8 bytes at a time while none
 // of them is a blank or a control character (below '!'), then byte by byte.
 const char *field_end(const char *p, const char *limit) {
-  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the first byte of a word is its lowest");
-  constexpr std::uint64_t kOnes = 0x0101010101010101, kHigh = 0x8080808080808080;
-  for (; limit - p >= 8; p += 8) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, p, 8);
-    // The lowest flagged byte is the first one below '!' (a borrow only flags bytes above it).
-    if (const std::uint64_t low = (word - kOnes * '!') & ~word & kHigh; low != 0) {
+  for (; limit - p >= 8; p += 8)
+    if (const std::uint64_t low = bytes_below_33(load_word(p)); low != 0) {
       p += __builtin_ctzll(low) / 8;
       break;
     }
-  }
   while (char_class(*p) == kToken || (*p == '\r' && p[1] != '\n'))
     ++p;
   return p;

@@ -1,9 +1,9 @@
 #include "token_index.h"
 
+#include "byte_words.h"
 #include "cpu.h"
 
 #include <algorithm>
-#include <cstring>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -20,34 +20,13 @@ struct ChunkMasks {
   std::uint64_t carriage_return = 0;
 };
 
-// 0x80 in each byte of `w` that equals `c`, 0 in the others (exact: (x & 0x7f) + 0x7f never carries out
-// of its byte).
-std::uint64_t bytes_equal(std::uint64_t w, char c) {
-  constexpr std::uint64_t kLow7 = 0x7f7f7f7f7f7f7f7f;
-  const std::uint64_t x = w ^ (0x0101010101010101 * static_cast<unsigned char>(c));
-  return ~(((x & kLow7) + kLow7) | x) & ~kLow7;
-}
-
-// 0x80 in each byte of `w` below 33 (at most ' '), 0 in the others (exact): below 0x80, (b | 0x80) - 33
-// keeps the high bit exactly when b >= 33 and borrows from no other byte; bytes from 0x80 on have it set.
-std::uint64_t bytes_below_33(std::uint64_t w) {
-  constexpr std::uint64_t kHigh = 0x8080808080808080;
-  return ~((((w | kHigh) - 0x2121212121212121) & kHigh) | w) & kHigh;
-}
-
-// The 0x80 flags of the 8 bytes of a word as 8 bits, the first byte lowest: the multiplication moves the
-// flag of byte k to bit 56 + k, and nothing else reaches bits 56-63.
-std::uint64_t flag_bits(std::uint64_t flags) { return ((flags >> 7) * 0x0102040810204080) >> 56; }
-
 // The masks of the `size` (at most 64) bytes at `p`, 8 bytes at a time in words where it can; the bytes
 // beyond count as separators, so that no field starts there.
 ChunkMasks masks_portable(const char *p, std::size_t size) {
-  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the first byte of a word is its lowest");
   ChunkMasks m;
   std::size_t k = 0;
   for (; size - k >= 8; k += 8) {
-    std::uint64_t w = 0;
-    std::memcpy(&w, p + k, 8);
+    const std::uint64_t w = load_word(p + k);
     const std::uint64_t newline = bytes_equal(w, '\n');
     std::uint64_t separator = bytes_equal(w, ' ') | newline, carriage_return = 0;
     if (bytes_below_33(w) != separator) { // a tab, '\r' or another control character: rare
