@@ -40,6 +40,9 @@ struct Moments {
   }
 };
 
+// Whether spheres of radii ri and rj at squared centre distance d2 overlap.
+inline bool overlapping(double d2, double ri, double rj) { return d2 < (ri + rj) * (ri + rj); }
+
 class Stopwatch {
 public:
   explicit Stopwatch(double &total) : total_(total), start_(std::chrono::steady_clock::now()) {}
@@ -144,11 +147,11 @@ private:
   double rotation_[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 };
 
-// find_pairs, with the frame named in its errors.
-std::vector<Pair> search(const Frame &frame, const Points &points, const Box *box, double cutoff,
-                         unsigned threads) {
+// find_neighbours, with the frame named in its errors.
+NeighbourLists search(const Frame &frame, const Points &points, const Box *box, double cutoff,
+                      unsigned threads) {
   try {
-    return find_pairs(points, box, cutoff, threads);
+    return find_neighbours(points, box, cutoff, threads);
   } catch (const InputError &e) {
     throw InputError(where(frame) + ": " + e.what());
   }
@@ -213,33 +216,26 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
     throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
   const Points points{first.x.data(), first.y.data(), first.z.data(), n};
-  const Gyration initial = gyration(points);
-  std::copy(initial.centre, initial.centre + 3, centre_);
+  gyration0_ = gyration(points);
+  std::copy(gyration0_.centre, gyration0_.centre + 3, centre_);
+  neighbours_ =
+      search(first, points, periodic_box(first), options.cutoff_factor * mean_radius_, options.threads);
+  volume0_ = volume(first, points, gyration0_);
+  // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:
+  // the mean over the neighbours of up to kSample particles spread over the first frame.
+  constexpr std::size_t kSample = 1024;
   const Box *box = periodic_box(first);
-  pairs_ = search(first, points, box, options.cutoff_factor * mean_radius_, options.threads);
-  // In a free compact the same pass keeps the first contact candidates (see build_candidates): the pairs
-  // within 2 R_max + skin at the reference positions, which hold every overlap of the first frame.
-  ContactCandidates &c = candidates_;
-  c.reach = 2 * *std::max_element(first.radius.begin(), first.radius.end()) + kSkin * mean_radius_;
-  c.built = box == nullptr && c.reach <= options.cutoff_factor * mean_radius_;
-  if (c.built) {
-    c.pairs.reserve(pairs_.size()); // pages beyond the candidates stay untouched
-    c.members.resize(n);
-    std::iota(c.members.begin(), c.members.end(), 0u);
-    c.gyration = initial;
+  Moments sample;
+  for (std::size_t s = 0; s < std::min(n, kSample); ++s) {
+    const std::size_t i = s * n / std::min(n, kSample);
+    for (std::uint32_t k = neighbours_.first[i]; k < neighbours_.first[i + 1]; ++k) {
+      double d[3];
+      separation(box, first.x.data(), first.y.data(), first.z.data(), static_cast<std::uint32_t>(i),
+                 neighbours_.neighbour[k], d);
+      sample.add(norm(d) * (options.raw_variance ? 1 : 1 / mean_radius_));
+    }
   }
-  const double scale = options.raw_variance ? 1 : 1 / mean_radius_;
-  double sum = 0;
-  for (const Pair &p : pairs_) {
-    double d[3];
-    separation(box, first.x.data(), first.y.data(), first.z.data(), p.i, p.j, d);
-    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    sum += std::sqrt(d2) * scale;
-    if (c.built && d2 < c.reach * c.reach)
-      c.pairs.push_back(p);
-  }
-  mean_distance0_ = pairs_.empty() ? 0 : sum / static_cast<double>(pairs_.size());
-  volume0_ = volume(first, points, initial);
+  distance_shift_ = sample.count > 0 ? sample.sum / static_cast<double>(sample.count) : 0;
 }
 
 double Analysis::volume(const Frame &frame, const Points &points, const Gyration &now) const {
@@ -312,64 +308,63 @@ void Analysis::gather(const Frame &frame) {
                      " ids are not in the first frame: " + list_ids(unknown) + " (--intersect drops them)");
 }
 
-// Contact candidates as in a Verlet list: the pairs closer than reach = contact range + skin when the list
-// was built. Now write every position as an isotropic scaling s about the centroid of the build-time
-// positions plus a residual w_i: r_i = c + s (r_i,b - c_b) + w_i. Then r_ij = s r_ij,b + (w_j - w_i), so a
-// pair missing from the list (r_ij,b >= reach) has r_ij >= s * reach - 2 max|w| and cannot overlap while
-// that bound is at least the contact range 2 R_max. s is taken from the gyration tensors, which makes
-// max|w| small for a uniformly shrinking compact; the bound holds for any s. Periodic boxes always rebuild
-// (the minimum image breaks the argument), as does any change of the analysed particle set.
-bool Analysis::candidates_still_cover(const Points &points, const Box *box, const Gyration &now,
-                                      double contact_range) const {
-  const ContactCandidates &c = candidates_;
-  if (!c.built || box != nullptr || c.members != gathered_)
-    return false;
-  const double s = now.determinant > 0 && c.gyration.determinant > 0
-                       ? std::pow(now.determinant / c.gyration.determinant, 1.0 / 6)
+// A list of the pairs closer than `reach` at the positions `then` is a Verlet list: it holds every pair
+// of the positions `now` (the same particles in the same order) closer than contact_range while they have
+// not moved too far. Write every position as an isotropic scaling s about the centroid of `then` plus a
+// residual w_i: r_i = c + s (r_i,then - c_then) + w_i. Then r_ij = s r_ij,then + (w_j - w_i), so a pair
+// missing from the list (r_ij,then >= reach) has r_ij >= s * reach - 2 max|w| and is not closer than
+// contact_range while that bound is at least contact_range. s is taken from the gyration tensors, which
+// makes max|w| small for a uniformly shrinking compact; the bound holds for any s. Free compacts only:
+// the minimum image of periodic boxes breaks the argument.
+bool still_holds_contacts(const Points &then, const Gyration &gyration_then, double reach, const Points &now,
+                          const Gyration &gyration_now, double contact_range) {
+  const double s = gyration_now.determinant > 0 && gyration_then.determinant > 0
+                       ? std::pow(gyration_now.determinant / gyration_then.determinant, 1.0 / 6)
                        : 1.0;
-  // Positions at the search: those of the reference when the list was built there.
-  const double *x = c.x.empty() ? reference_.x.data() : c.x.data(),
-               *y = c.y.empty() ? reference_.y.data() : c.y.data(),
-               *z = c.z.empty() ? reference_.z.data() : c.z.data();
+  const double *c = gyration_now.centre, *c_then = gyration_then.centre;
   double max_w2 = 0;
-  for (std::size_t k = 0; k < points.n; ++k) {
-    const double w[3] = {points.x[k] - now.centre[0] - s * (x[k] - c.gyration.centre[0]),
-                         points.y[k] - now.centre[1] - s * (y[k] - c.gyration.centre[1]),
-                         points.z[k] - now.centre[2] - s * (z[k] - c.gyration.centre[2])};
+  for (std::size_t k = 0; k < now.n; ++k) {
+    const double w[3] = {now.x[k] - c[0] - s * (then.x[k] - c_then[0]),
+                         now.y[k] - c[1] - s * (then.y[k] - c_then[1]),
+                         now.z[k] - c[2] - s * (then.z[k] - c_then[2])};
     max_w2 = std::max(max_w2, w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   }
-  return s * c.reach - 2 * std::sqrt(max_w2) >= contact_range;
+  return s * reach - 2 * std::sqrt(max_w2) >= contact_range;
 }
 
-void Analysis::build_candidates(const Frame &frame, const Points &points, const Box *box,
-                                double contact_range) {
+bool Analysis::reference_holds_contacts(const Points &points, const Box *box, const Gyration &now,
+                                        double contact_range) const {
+  const Frame &ref = reference_;
+  const double cutoff = options_.cutoff_factor * mean_radius_;
+  if (gathered_.size() != ref.size()) // some reference particles are missing: the bound needs them all
+    return false;
+  const Points then{ref.x.data(), ref.y.data(), ref.z.data(), ref.size()};
+  if (box == nullptr)
+    return still_holds_contacts(then, gyration0_, cutoff, points, now, contact_range);
+  // In a periodic box only at the reference positions themselves (the first frame).
+  return cutoff >= contact_range && std::equal(points.x, points.x + points.n, ref.x.begin()) &&
+         std::equal(points.y, points.y + points.n, ref.y.begin()) &&
+         std::equal(points.z, points.z + points.n, ref.z.begin());
+}
+
+const NeighbourLists &Analysis::candidates(const Frame &frame, const Points &points, const Box *box,
+                                           const Gyration &now, double contact_range) {
   ContactCandidates &c = candidates_;
-  c.reach = contact_range + kSkin * mean_radius_;
-  const double radius = box != nullptr ? contact_range : c.reach;
-  const bool first_frame = gathered_.size() == reference_.size() &&
-                           std::equal(points.x, points.x + points.n, reference_.x.begin()) &&
-                           std::equal(points.y, points.y + points.n, reference_.y.begin()) &&
-                           std::equal(points.z, points.z + points.n, reference_.z.begin());
-  if (first_frame && radius <= options_.cutoff_factor * mean_radius_) {
-    // The reference pairs (r < r_c, same positions, same order) hold every pair within a smaller radius.
-    c.pairs.clear();
-    c.pairs.reserve(pairs_.size());
-    for (const Pair &p : pairs_) {
-      double d[3];
-      separation(box, points.x, points.y, points.z, p.i, p.j, d);
-      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < radius * radius)
-        c.pairs.push_back(p);
-    }
-  } else {
-    c.pairs = search(frame, points, box, radius, options_.threads);
-    ++neighbour_searches_;
-  }
+  if (c.built && box == nullptr && c.members == gathered_ &&
+      still_holds_contacts({c.x.data(), c.y.data(), c.z.data(), c.x.size()}, c.gyration, c.reach, points, now,
+                           contact_range))
+    return c.lists;
+  // Periodic boxes search every frame, for the contact range itself.
+  c.reach = box != nullptr ? contact_range : contact_range + kSkin * mean_radius_;
+  c.lists = search(frame, points, box, c.reach, options_.threads);
+  ++neighbour_searches_;
   c.members = gathered_;
   c.x.assign(points.x, points.x + points.n);
   c.y.assign(points.y, points.y + points.n);
   c.z.assign(points.z, points.z + points.n);
-  c.gyration = gyration(points);
+  c.gyration = now;
   c.built = true;
+  return c.lists;
 }
 
 FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepTimes &times) {
@@ -398,55 +393,95 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     m.densification = v > 0 && volume0_ > 0 ? volume0_ / v - 1 : kNaN;
   }
 
+  // Overlapping neighbours r_ij < R_i + R_j: counted in the variance pass over the reference neighbours
+  // while these hold every overlap (and no per-particle fields are written), else over contact candidates.
+  const NeighbourLists *contact_lists = nullptr; // gathered indices
+  bool contacts_with_variance = false;
+  {
+    Stopwatch watch(times.coordination);
+    const double contact_range = n > 0 ? 2 * *std::max_element(radius_, radius_ + n) : 0;
+    if (reference_holds_contacts(points, box, now, contact_range)) {
+      contact_lists = &neighbours_; // every reference particle is present: gathered = reference indices
+      contacts_with_variance = fields == nullptr;
+    } else {
+      contact_lists = &candidates(frame, points, box, now, contact_range);
+    }
+  }
+  std::size_t contacts = 0;
+
   {
     // Sect. 3.2: population variance of the distances of the pairs fixed in the first frame.
     Stopwatch watch(times.variance);
     const double scale = options_.raw_variance ? 1 : 1 / mean_radius_;
-    // Over the pairs, with the gathered index of a reference index from `slot` (no lookup when the ids
-    // are those of the reference): the sums of (d - shift) and its square, shift = first frame's mean.
-    // `periodic` is a constant, so that the loop of a free compact calls no function (Box::minimum_image)
-    // and its sums stay in registers.
-    const auto variance_of = [&](const auto &slot, auto periodic) {
+    const NeighbourLists &lists = neighbours_;
+    struct PairSums {
+      Moments distances; // of d - distance_shift_
+      std::size_t contacts = 0;
+      PairSums &operator+=(const PairSums &other) {
+        distances += other.distances;
+        contacts += other.contacts;
+        return *this;
+      }
+    };
+    // Over the neighbour lists of reference particles, with the gathered index of a reference index from
+    // `slot` (no lookup when the ids are those of the reference). `periodic` and `count` are constants, so
+    // that the loop of a free compact calls no function (Box::minimum_image) and its sums stay in registers.
+    const auto distances = [&](const auto &slot, auto periodic, auto count) {
       const Box *pair_box = periodic ? box : nullptr;
-      const Moments sums =
-          chunked_sum<Moments>(pairs_.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
-            Moments part;
-            for (std::size_t k = begin; k < end; ++k) {
-              const std::uint32_t i = slot(pairs_[k].i), j = slot(pairs_[k].j);
-              if (i == kAbsent || j == kAbsent)
-                continue;
-              double d[3];
-              separation(pair_box, points.x, points.y, points.z, i, j, d);
-              part.add(norm(d) * scale - mean_distance0_);
-            }
-            return part;
-          });
-      const double c = static_cast<double>(sums.count);
-      return sums.count > 0 ? std::max(0.0, (sums.squares - sums.sum * sums.sum / c) / c) : kNaN;
+      return chunked_sum<PairSums>(lists.particles(), options_.threads,
+                                   [&](std::size_t begin, std::size_t end) {
+                                     Moments sums;
+                                     std::size_t touching = 0;
+                                     for (std::size_t r = begin; r < end; ++r) {
+                                       const std::uint32_t i = slot(static_cast<std::uint32_t>(r));
+                                       if (i == kAbsent)
+                                         continue;
+                                       for (std::uint32_t k = lists.first[r]; k < lists.first[r + 1]; ++k) {
+                                         const std::uint32_t j = slot(lists.neighbour[k]);
+                                         if (j == kAbsent)
+                                           continue;
+                                         double d[3];
+                                         separation(pair_box, points.x, points.y, points.z, i, j, d);
+                                         const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                                         sums.add(std::sqrt(d2) * scale - distance_shift_);
+                                         if (count)
+                                           touching += overlapping(d2, radius_[i], radius_[j]);
+                                       }
+                                     }
+                                     return PairSums{sums, touching};
+                                   });
     };
     // The mean change of the distances to the initial neighbours of each particle, in a pass of its own.
     const auto distance_changes = [&](const auto &slot) {
       const Box *ref_box = periodic_box(ref);
       std::vector<int> pair_count(n, 0);
-      for (const Pair &p : pairs_) {
-        const std::uint32_t i = slot(p.i), j = slot(p.j);
-        if (i == kAbsent || j == kAbsent)
-          continue;
-        double d[3], d0[3];
-        separation(box, points.x, points.y, points.z, i, j, d);
-        separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), p.i, p.j, d0);
-        const double change = norm(d) - norm(d0);
-        fields->distance_change[i] += change;
-        fields->distance_change[j] += change;
-        ++pair_count[i];
-        ++pair_count[j];
-      }
+      for (std::uint32_t r = 0; r < lists.particles(); ++r)
+        for (std::uint32_t k = lists.first[r]; k < lists.first[r + 1]; ++k) {
+          const std::uint32_t i = slot(r), j = slot(lists.neighbour[k]);
+          if (i == kAbsent || j == kAbsent)
+            continue;
+          double d[3], d0[3];
+          separation(box, points.x, points.y, points.z, i, j, d);
+          separation(ref_box, ref.x.data(), ref.y.data(), ref.z.data(), r, lists.neighbour[k], d0);
+          const double change = norm(d) - norm(d0);
+          fields->distance_change[i] += change;
+          fields->distance_change[j] += change;
+          ++pair_count[i];
+          ++pair_count[j];
+        }
       for (std::size_t k = 0; k < n; ++k)
         fields->distance_change[k] = pair_count[k] > 0 ? fields->distance_change[k] / pair_count[k] : kNaN;
     };
     const auto measure = [&](const auto &slot) {
-      m.variance =
-          box != nullptr ? variance_of(slot, std::true_type{}) : variance_of(slot, std::false_type{});
+      const PairSums sums = box != nullptr           ? contacts_with_variance
+                                                           ? distances(slot, std::true_type{}, std::true_type{})
+                                                           : distances(slot, std::true_type{}, std::false_type{})
+                                      : contacts_with_variance ? distances(slot, std::false_type{}, std::true_type{})
+                                                     : distances(slot, std::false_type{}, std::false_type{});
+      const Moments &d = sums.distances;
+      const double c = static_cast<double>(d.count);
+      m.variance = d.count > 0 ? std::max(0.0, (d.squares - d.sum * d.sum / c) / c) : kNaN;
+      contacts = sums.contacts;
       if (fields != nullptr)
         distance_changes(slot);
     };
@@ -495,35 +530,30 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     m.theta_mean_deg = angles.count > 0 ? angles.sum / static_cast<double>(angles.count) : kNaN;
   }
 
-  {
-    // Overlapping neighbours r_ij < R_i + R_j in this frame.
+  if (!contacts_with_variance) {
     Stopwatch watch(times.coordination);
-    const double max_radius = n > 0 ? *std::max_element(radius_, radius_ + n) : 0;
-    if (!candidates_still_cover(points, box, now, 2 * max_radius))
-      build_candidates(frame, points, box, 2 * max_radius);
-    const std::vector<Pair> &candidates = candidates_.pairs;
+    const NeighbourLists &lists = *contact_lists;
     // One thread with per-particle fields: a contact adds to two of them.
     const unsigned threads = fields != nullptr ? 1 : options_.threads;
-    const std::size_t contacts =
-        chunked_sum<std::size_t>(candidates.size(), threads, [&](std::size_t begin, std::size_t end) {
-          std::size_t part = 0;
-          for (std::size_t k = begin; k < end; ++k) {
-            const Pair &p = candidates[k];
-            double d[3];
-            separation(box, points.x, points.y, points.z, p.i, p.j, d);
-            const double reach = radius_[p.i] + radius_[p.j];
-            // Counted without a branch: about half of the candidates touch, in no predictable pattern.
-            const int contact = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
-            part += static_cast<std::size_t>(contact);
-            if (fields != nullptr) {
-              fields->coordination[p.i] += contact;
-              fields->coordination[p.j] += contact;
-            }
+    contacts = chunked_sum<std::size_t>(lists.particles(), threads, [&](std::size_t begin, std::size_t end) {
+      std::size_t part = 0;
+      for (std::size_t i = begin; i < end; ++i)
+        for (std::uint32_t k = lists.first[i]; k < lists.first[i + 1]; ++k) {
+          const std::uint32_t j = lists.neighbour[k];
+          double d[3];
+          separation(box, points.x, points.y, points.z, static_cast<std::uint32_t>(i), j, d);
+          // Counted without a branch: about half of the candidates touch, in no predictable pattern.
+          const int contact = overlapping(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], radius_[i], radius_[j]);
+          part += static_cast<std::size_t>(contact);
+          if (fields != nullptr) {
+            fields->coordination[i] += contact;
+            fields->coordination[j] += contact;
           }
-          return part;
-        });
-    m.coordination_mean = n > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(n) : kNaN;
+        }
+      return part;
+    });
   }
+  m.coordination_mean = n > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(n) : kNaN;
 
   if (fields != nullptr) {
     Stopwatch watch(times.fields);

@@ -81,28 +81,32 @@ public:
   FrameMetrics analyse(const Frame &frame, ParticleFields *fields, StepTimes &times);
 
   double mean_radius() const { return mean_radius_; }
-  const std::vector<Pair> &pairs() const { return pairs_; }
-  // Searches for contact candidates so far (the list is reused while provably complete; the first list
-  // comes from the reference pairs).
+  const NeighbourLists &neighbours() const { return neighbours_; }
+  // Searches for contact candidates so far: none while the reference neighbours provably hold every
+  // overlapping pair, and a searched list is reused while it does.
   std::size_t neighbour_searches() const { return neighbour_searches_; }
 
 private:
   static constexpr std::uint32_t kAbsent = IdIndex::kAbsent;
 
-  // Pairs that may overlap, kept from the frame they were searched in (see analysis.cpp).
+  // Pairs that may overlap, searched in an earlier frame when the reference neighbours stopped holding
+  // every overlap, kept while they provably hold them (see still_holds_contacts in analysis.cpp).
   struct ContactCandidates {
     bool built = false;
     double reach = 0;                   // search radius: contact range + skin
-    std::vector<Pair> pairs;            // gathered indices
+    NeighbourLists lists;               // gathered indices
     std::vector<std::uint32_t> members; // gathered_ at the search
-    std::vector<double> x, y, z;        // positions at the search (empty: those of the reference)
+    std::vector<double> x, y, z;        // positions at the search
     Gyration gyration;                  // of those positions
   };
 
   void gather(const Frame &frame);
-  bool candidates_still_cover(const Points &points, const Box *box, const Gyration &now,
-                              double contact_range) const;
-  void build_candidates(const Frame &frame, const Points &points, const Box *box, double contact_range);
+  // Whether the reference neighbours hold every pair of this frame closer than contact_range.
+  bool reference_holds_contacts(const Points &points, const Box *box, const Gyration &now,
+                                double contact_range) const;
+  // The contact candidates of this frame: the kept ones, or those of a new search.
+  const NeighbourLists &candidates(const Frame &frame, const Points &points, const Box *box,
+                                   const Gyration &now, double contact_range);
   // `now`: the gyration of the points (read for VolumeMethod::Gyration).
   double volume(const Frame &frame, const Points &points, const Gyration &now) const;
 
@@ -111,8 +115,9 @@ private:
   IdIndex index_of_id_;
   double mean_radius_ = 0;
   double centre_[3] = {0, 0, 0};
-  std::vector<Pair> pairs_;   // reference indices, r_ij < r_c in the first frame
-  double mean_distance0_ = 0; // mean pair distance of the first frame (in variance units)
+  Gyration gyration0_;        // of the first frame
+  NeighbourLists neighbours_; // reference indices, r_ij < r_c in the first frame
+  double distance_shift_ = 0; // near their mean distance in the first frame (in variance units)
   double volume0_ = 0;
 
   // The current frame restricted to reference particles, in reference order.

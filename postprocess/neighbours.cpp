@@ -10,8 +10,10 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <numeric>
 #include <optional>
+#include <string>
 #include <thread>
 
 #if defined(__x86_64__)
@@ -157,46 +159,69 @@ void insertion_sort(std::uint32_t *first, std::uint32_t *last) {
 
 // Runs query(i, found) for every particle i on `threads` threads; a call leaves the particles j > i
 // paired with particle i at the front of `found` (a buffer of each thread) and returns their number.
-// Returns all pairs, sorted by i and then j.
-template <class Query> std::vector<Pair> collect_pairs(std::size_t n, unsigned threads, const Query &query) {
-  // Pairs are written through a pointer into room made ahead, kRoom pairs at a time (zeroed while in
-  // cache): push_back would store the vector's end after every pair.
-  constexpr std::size_t kRoom = 1 << 14;
+// Returns them as sorted neighbour lists.
+template <class Query>
+NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &query) {
+  // Neighbours are written through a pointer into room made ahead, kRoom at a time (zeroed while in
+  // cache): push_back would store the vector's end after every one.
+  constexpr std::size_t kRoom = 1 << 15;
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n / 4096 + 1)));
-  std::vector<std::vector<Pair>> parts(threads);
+  NeighbourLists lists;
+  lists.first.resize(n + 1);
+  std::vector<std::vector<std::uint32_t>> parts(threads); // the neighbours found by each thread
   const auto work = [&](unsigned t) {
     std::vector<std::uint32_t> found;
-    std::vector<Pair> &part = parts[t];
+    std::vector<std::uint32_t> &part = parts[t];
     std::size_t used = 0;
     const std::size_t begin = n * t / threads, end = n * (t + 1) / threads,
                       probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end; ++i) {
-      // Room for the pairs of this thread (and for thread 0, which returns its part, those of all), from
-      // the pairs of its first queries and then some (pages that stay unused are never touched): saves
+      // Room for the neighbours of this thread (and for thread 0, which keeps its part, those of all),
+      // from those of its first queries and then some (pages that stay unused are never touched): saves
       // the copies of a vector that grows by doubling.
       if (i == probe && probe > begin)
         part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
+      lists.first[i] = static_cast<std::uint32_t>(used);                     // within the part, shifted below
       const std::size_t count = query(static_cast<std::uint32_t>(i), found); // may resize `found`
       insertion_sort(found.data(), found.data() + count);
       if (used + count > part.size())
         part.resize(used + count + kRoom);
-      Pair *out = part.data() + used;
-      for (std::size_t k = 0; k < count; ++k)
-        out[k] = {static_cast<std::uint32_t>(i), found[k]};
+      std::copy(found.data(), found.data() + count, part.data() + used);
       used += count;
+      if (used >= UINT32_MAX)
+        throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
     }
     part.resize(used);
   };
+  // An error of a thread (too many pairs) ends it; the first one is rethrown after all have ended.
+  std::vector<std::exception_ptr> errors(threads);
+  const auto run = [&](unsigned t) {
+    try {
+      work(t);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t)
-    pool.emplace_back(work, t);
-  work(0);
+    pool.emplace_back(run, t);
+  run(0);
   for (auto &thread : pool)
     thread.join();
-  std::vector<Pair> pairs = std::move(parts[0]);
-  for (unsigned t = 1; t < threads; ++t)
-    pairs.insert(pairs.end(), parts[t].begin(), parts[t].end());
-  return pairs;
+  for (const std::exception_ptr &error : errors)
+    if (error)
+      std::rethrow_exception(error);
+  lists.neighbour = std::move(parts[0]);
+  for (unsigned t = 1; t < threads; ++t) {
+    const std::size_t base = lists.neighbour.size();
+    if (base + parts[t].size() >= UINT32_MAX)
+      throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
+    for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i)
+      lists.first[i] += static_cast<std::uint32_t>(base);
+    lists.neighbour.insert(lists.neighbour.end(), parts[t].begin(), parts[t].end());
+  }
+  lists.first[n] = static_cast<std::uint32_t>(lists.neighbour.size());
+  return lists;
 }
 
 // The particles owner[k], k in [begin[r], end[r]) of the `rows` ranges, above `query` whose points lie
@@ -410,7 +435,7 @@ private:
 
 } // namespace
 
-std::vector<Pair> find_pairs(const Points &points, const Box *box, double cutoff, unsigned threads) {
+NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads) {
   if (points.n == 0)
     return {};
   if (points.n >= UINT32_MAX)
@@ -418,12 +443,12 @@ std::vector<Pair> find_pairs(const Points &points, const Box *box, double cutoff
   const Cloud cloud = make_cloud(points, box, cutoff);
   const double radius2 = cutoff * cutoff;
   if (const std::optional<Grid> grid = Grid::make(cloud, cutoff))
-    return collect_pairs(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
+    return collect_neighbours(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
       return grid->find(cloud.point(i).data(), i, radius2, near, found);
     });
   const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32));
   const nanoflann::SearchParams params(32, 0, false);
-  return collect_pairs(points.n, threads, [&](std::uint32_t i, std::vector<std::uint32_t> &found) {
+  return collect_neighbours(points.n, threads, [&](std::uint32_t i, std::vector<std::uint32_t> &found) {
     found.clear();
     PairCollector collector(cloud, radius2, i, found);
     tree.findNeighbors(collector, cloud.point(i).data(), params);

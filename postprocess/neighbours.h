@@ -16,15 +16,21 @@ struct Points {
   std::size_t n = 0;
 };
 
-struct Pair {
-  std::uint32_t i, j; // i < j
+// The neighbours j > i of each particle i, in increasing order, in one array (compressed rows): those of
+// particle i are neighbour[first[i]] to neighbour[first[i + 1] - 1].
+struct NeighbourLists {
+  std::vector<std::uint32_t> first;     // n + 1 offsets (none for no particles)
+  std::vector<std::uint32_t> neighbour; // one entry per pair
+
+  std::size_t particles() const { return first.empty() ? 0 : first.size() - 1; }
+  std::size_t pairs() const { return neighbour.size(); }
 };
 
-// All unordered pairs of points closer than `cutoff` (each once, i < j), sorted by i and then j. Along
+// All unordered pairs of points closer than `cutoff`, each once as a neighbour j > i of particle i. Along
 // the periodic directions of `box` (may be null) distances follow the minimum-image convention; the box
 // must then be wider than 2 * cutoff there (InputError otherwise). Points that fill their bounding box
 // are binned into a uniform grid (exact for the fixed cutoff); sparse sets with far outliers go to a
 // kd-tree; both give the same pairs. Queries run on `threads` threads.
-std::vector<Pair> find_pairs(const Points &points, const Box *box, double cutoff, unsigned threads);
+NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads);
 
 } // namespace sinter

@@ -7,23 +7,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 namespace sinter::test {
 namespace {
 
 // Brute-force coordination: contacts r_ij < R_i + R_j (minimum image along periodic directions).
-double brute_force_coordination(const Frame &f) {
-  std::size_t contacts = 0;
+// The overlapping neighbours of each particle, over all pairs.
+std::vector<int> brute_force_contacts(const Frame &f) {
+  std::vector<int> contacts(f.size(), 0);
   for (std::size_t i = 0; i < f.size(); ++i)
     for (std::size_t j = i + 1; j < f.size(); ++j) {
       double d[3] = {f.x[j] - f.x[i], f.y[j] - f.y[i], f.z[j] - f.z[i]};
       if (f.box && f.box->any_periodic())
         f.box->minimum_image(d[0], d[1], d[2]);
       const double reach = f.radius[i] + f.radius[j];
-      contacts += d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
+      const bool contact = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
+      contacts[i] += contact;
+      contacts[j] += contact;
     }
-  return 2.0 * static_cast<double>(contacts) / static_cast<double>(f.size());
+  return contacts;
+}
+
+double brute_force_coordination(const Frame &f) {
+  const std::vector<int> contacts = brute_force_contacts(f);
+  return std::accumulate(contacts.begin(), contacts.end(), 0.0) / static_cast<double>(f.size());
 }
 
 FrameMetrics analyse(Analysis &a, const Frame &f) {
@@ -156,7 +165,7 @@ TEST(SingleMovedParticle, HandComputedVarianceAngleAndCoordination) {
   moved.x[1] += 2;
   moved.y[1] += 2;
   Analysis a(first, AnalysisOptions{});
-  ASSERT_EQ(a.pairs().size(), 2u);
+  ASSERT_EQ(a.neighbours().pairs(), 2u);
   EXPECT_EQ(a.mean_radius(), 2);
   const FrameMetrics m0 = analyse(a, first), m1 = analyse(a, moved);
   EXPECT_EQ(m0.variance, 0);
@@ -202,8 +211,8 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
   std::mt19937_64 rng(9);
   AnalysisOptions options;
   Analysis a(first, options);
-  // A slowly shrinking compact with small non-affine noise: the candidates that the constructor took
-  // from the reference pairs serve every frame, no search.
+  // A slowly shrinking compact with small non-affine noise: the reference neighbours hold the contacts of
+  // every frame, no search.
   for (int k = 0; k < 6; ++k) {
     Frame f = shrunk(first, std::pow(0.995, k), c.data(), k);
     std::normal_distribution<double> noise(0, 0.01);
@@ -223,7 +232,7 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
   const Frame squeezed = shrunk(shaken, 0.7, c.data(), 99);
   EXPECT_EQ(analyse(a, squeezed).coordination_mean, brute_force_coordination(squeezed));
   EXPECT_EQ(a.neighbour_searches(), 2u);
-  // The first frame takes its candidates from the reference pairs; periodic boxes search every later frame.
+  // The reference neighbours hold the contacts of the first frame; periodic boxes search every later frame.
   first.box->periodic = {true, true, true};
   Analysis p(first, options);
   EXPECT_EQ(analyse(p, first).coordination_mean, brute_force_coordination(first));
@@ -232,6 +241,31 @@ TEST(ContactCandidates, AreReusedWhileProvablyCompleteAndSearchedAgainOtherwise)
   EXPECT_EQ(analyse(p, moved).coordination_mean, brute_force_coordination(moved));
   EXPECT_EQ(analyse(p, moved).coordination_mean, brute_force_coordination(moved));
   EXPECT_EQ(p.neighbour_searches(), 2u);
+}
+
+TEST(ContactCandidates, PerParticleCoordinationFromTheReferenceNeighboursAndFromSearches) {
+  const Frame first = lattice_frame(512, 1.95, 1, 17);
+  const auto c = centroid(first);
+  AnalysisOptions options;
+  options.particle_fields = true;
+  Analysis a(first, options);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0, 0.5);
+  Frame shaken = shrunk(first, 0.98, c.data(), 1);
+  for (std::size_t i = 0; i < shaken.size(); ++i)
+    shaken.x[i] += noise(rng), shaken.y[i] += noise(rng), shaken.z[i] += noise(rng);
+  const std::size_t searches[] = {0, 0, 1};
+  int k = 0;
+  for (const Frame &f : {first, shrunk(first, 0.98, c.data(), 1), shaken}) {
+    ParticleFields fields;
+    StepTimes times;
+    const FrameMetrics m = a.analyse(f, &fields, times);
+    EXPECT_EQ(fields.coordination, brute_force_contacts(f)) << "frame " << k;
+    EXPECT_EQ(m.coordination_mean, brute_force_coordination(f)) << "frame " << k;
+    EXPECT_GT(m.coordination_mean, 0) << "frame " << k;
+    EXPECT_EQ(a.neighbour_searches(), searches[k]) << "frame " << k;
+    ++k;
+  }
 }
 
 // n random particles of radius 0.6 in a 10-wide cell with the given tilt, periodic along x and y, all
@@ -259,13 +293,29 @@ Frame random_in_tilted_box(std::size_t n, double tilt, std::mt19937_64 &rng) {
   return f;
 }
 
+// The pairs of find_neighbours, in the order of its lists.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_of(const Frame &f, const Box *box, double cutoff,
+                                                              unsigned threads) {
+  const NeighbourLists lists =
+      find_neighbours({f.x.data(), f.y.data(), f.z.data(), f.size()}, box, cutoff, threads);
+  EXPECT_EQ(lists.particles(), f.size());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i < lists.particles(); ++i) {
+    EXPECT_LE(lists.first[i], lists.first[i + 1]);
+    for (std::uint32_t k = lists.first[i]; k < lists.first[i + 1]; ++k)
+      pairs.emplace_back(i, lists.neighbour[k]);
+  }
+  EXPECT_EQ(pairs.size(), lists.pairs());
+  return pairs;
+}
+
 TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
   std::mt19937_64 rng(3);
   for (const double tilt : {0.0, 2.5}) {
     Frame f = random_in_tilted_box(400, tilt, rng);
     Box box = *f.box;
     const double cutoff = 1.5;
-    const auto pairs = find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, &box, cutoff, 2);
+    const auto pairs = pairs_of(f, &box, cutoff, 2);
     std::size_t expected = 0;
     for (std::size_t i = 0; i < f.size(); ++i)
       for (std::size_t j = i + 1; j < f.size(); ++j) {
@@ -275,8 +325,8 @@ TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
       }
     EXPECT_EQ(pairs.size(), expected) << "tilt " << tilt;
     EXPECT_GT(expected, 100u);
-    for (const Pair &p : pairs)
-      EXPECT_LT(p.i, p.j);
+    for (const auto &[i, j] : pairs)
+      EXPECT_LT(i, j);
   }
 }
 
@@ -289,14 +339,6 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Fra
       if (dx * dx + dy * dy + dz * dz < cutoff * cutoff)
         pairs.emplace_back(i, j);
     }
-  return pairs;
-}
-
-std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_of(const Frame &f, const Box *box, double cutoff,
-                                                              unsigned threads) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  for (const Pair &p : find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, box, cutoff, threads))
-    pairs.emplace_back(p.i, p.j);
   return pairs;
 }
 
@@ -357,7 +399,7 @@ TEST(Neighbours, RejectsPeriodicBoxesNarrowerThanTwoCutoffs) {
   box.hi = {30, 2, 30};
   box.periodic = {true, true, true};
   EXPECT_EQ(error_of([&] {
-              find_pairs({f.x.data(), f.y.data(), f.z.data(), f.size()}, &box, 2, 1);
+              find_neighbours({f.x.data(), f.y.data(), f.z.data(), f.size()}, &box, 2, 1);
             }),
             "periodic box width 3 along y is not larger than twice the search cutoff 2");
 }
@@ -381,7 +423,7 @@ TEST(Periodic, PairAcrossTheBoundaryAndWrappedDisplacement) {
   AnalysisOptions options;
   options.volume = VolumeMethod::Box;
   Analysis a(f, options);
-  ASSERT_EQ(a.pairs().size(), 1u);
+  ASSERT_EQ(a.neighbours().pairs(), 1u);
   const FrameMetrics m0 = analyse(a, f), m1 = analyse(a, g);
   EXPECT_EQ(m0.coordination_mean, 1);
   EXPECT_EQ(m1.coordination_mean, 1); // still 1 apart through the boundary
