@@ -206,7 +206,7 @@ std::uint32_t IdIndex::find(std::int64_t id) const {
 }
 
 Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
-    : options_(options), reference_(first) {
+    : options_(options) {
   const std::size_t n = first.size();
   if (n == 0)
     throw InputError(where(first) + ": the first frame has no particles");
@@ -236,6 +236,8 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
     }
   }
   distance_shift_ = sample.count > 0 ? sample.sum / static_cast<double>(sample.count) : 0;
+  // Copied last, into memory that the search has freed: fresh pages cost more than the copy.
+  reference_ = first;
 }
 
 double Analysis::volume(const Frame &frame, const Points &points, const Gyration &now) const {
