@@ -2,6 +2,7 @@
 
 #include "cpu.h"
 #include "format.h"
+#include "parallel.h"
 
 #include <nanoflann.hpp>
 
@@ -10,11 +11,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <exception>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <string>
-#include <thread>
+#include <utility>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -193,24 +194,7 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
     }
     part.resize(used);
   };
-  // An error of a thread (too many pairs) ends it; the first one is rethrown after all have ended.
-  std::vector<std::exception_ptr> errors(threads);
-  const auto run = [&](unsigned t) {
-    try {
-      work(t);
-    } catch (...) {
-      errors[t] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t)
-    pool.emplace_back(run, t);
-  run(0);
-  for (auto &thread : pool)
-    thread.join();
-  for (const std::exception_ptr &error : errors)
-    if (error)
-      std::rethrow_exception(error);
+  run_on_threads(threads, work);
   lists.neighbour = std::move(parts[0]);
   for (unsigned t = 1; t < threads; ++t) {
     const std::size_t base = lists.neighbour.size();
@@ -318,7 +302,7 @@ public:
 
   // Empty when the points fill their bounding box too sparsely for a grid (far outliers): then the
   // kd-tree is the better search.
-  static std::optional<Grid> make(const Cloud &cloud, double cutoff) {
+  static std::optional<Grid> make(const Cloud &cloud, double cutoff, unsigned threads) {
     constexpr double kMargin = 1e-6;
     constexpr double kMaxCellsPerAxis = 1 << 21;
     Grid g;
@@ -344,29 +328,50 @@ public:
     }
     if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
       return std::nullopt;
-    // Counting sort of the points by cell: the counts summed up to the end of each cell, then the points
-    // placed from the back, which leaves the start of each cell.
+    // Stable counting sort of the points by cell on up to `threads` threads, each with a contiguous run
+    // of points: each thread counts its points in every cell; a cell's points start after those of the
+    // cells before it and, within the cell, those of a thread after those of the threads before it.
+    const auto ncells = static_cast<std::size_t>(cells);
+    threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(count / 65536 + 1)));
+    const auto run_of = [&](unsigned t) { return std::pair{count * t / threads, count * (t + 1) / threads}; };
     std::vector<std::uint32_t> cell(count);
-    g.start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-    for (std::size_t k = 0; k < count; ++k) {
-      const double r[3] = {p.x[k], p.y[k], p.z[k]};
-      cell[k] = static_cast<std::uint32_t>(g.cell_of(r));
-      ++g.start_[cell[k]];
+    std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
+    run_on_threads(threads, [&](unsigned t) {
+      next[t].assign(ncells, 0);
+      for (auto [k, end] = run_of(t); k < end; ++k) {
+        const double r[3] = {p.x[k], p.y[k], p.z[k]};
+        cell[k] = static_cast<std::uint32_t>(g.cell_of(r));
+        ++next[t][cell[k]];
+      }
+    });
+    g.start_.resize(ncells + 1);
+    std::uint32_t placed = 0;
+    for (std::size_t c = 0; c < ncells; ++c) {
+      g.start_[c] = placed;
+      for (std::vector<std::uint32_t> &slots : next)
+        placed += std::exchange(slots[c], placed);
     }
-    std::partial_sum(g.start_.begin(), g.start_.end(), g.start_.begin());
-    // 3 more for the reads of near_avx2 beyond the last range.
-    g.x_.resize(count + 3);
-    g.y_.resize(count + 3);
-    g.z_.resize(count + 3);
-    g.owner_.resize(count + 3);
-    for (std::size_t k = count; k-- > 0;) {
-      const std::uint32_t slot = --g.start_[cell[k]];
-      g.x_[slot] = p.x[k];
-      g.y_[slot] = p.y[k];
-      g.z_[slot] = p.z[k];
-      g.owner_[slot] = cloud.owner(k);
-    }
-    g.find_window_highest();
+    g.start_[ncells] = placed;
+    // Left uninitialised (their pages are first touched by the threads that fill them), but for the 3
+    // more read by near_avx2 beyond the last range.
+    g.x_.reset(new double[count + 3]);
+    g.y_.reset(new double[count + 3]);
+    g.z_.reset(new double[count + 3]);
+    g.owner_.reset(new std::uint32_t[count + 3]);
+    std::fill_n(&g.x_[count], 3, 0.0);
+    std::fill_n(&g.y_[count], 3, 0.0);
+    std::fill_n(&g.z_[count], 3, 0.0);
+    std::fill_n(&g.owner_[count], 3, 0u);
+    run_on_threads(threads, [&](unsigned t) {
+      for (auto [k, end] = run_of(t); k < end; ++k) {
+        const std::uint32_t slot = next[t][cell[k]]++;
+        g.x_[slot] = p.x[k];
+        g.y_[slot] = p.y[k];
+        g.z_[slot] = p.z[k];
+        g.owner_[slot] = cloud.owner(k);
+      }
+    });
+    g.find_window_highest(threads);
     return g;
   }
 
@@ -398,23 +403,26 @@ public:
       }
     if (found.size() < candidates + 3)
       found.resize(2 * candidates + 3);
-    return near({x_.data(), y_.data(), z_.data(), owner_.data()}, q, query, radius2, begin, end, rows,
+    return near({x_.get(), y_.get(), z_.get(), owner_.get()}, q, query, radius2, begin, end, rows,
                 found.data());
   }
 
 private:
   // window_highest_[c]: the highest particle in cells c to c + 2 kSplit[0] (fewer at the end), at least
   // that of any row of a query starting at cell c (which may end earlier, at the end of the grid's row).
-  void find_window_highest() {
-    constexpr std::size_t kWidth = 2 * kSplit[0] + 1;
+  void find_window_highest(unsigned threads) {
+    static_assert(kSplit[0] == 4, "the passes below make windows of 9 cells");
     const std::size_t cells = start_.size() - 1;
-    std::vector<std::uint32_t> highest(cells + kWidth - 1, 0);
-    for (std::size_t c = 0; c < cells; ++c)
-      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
-        highest[c] = std::max(highest[c], owner_[k]);
-    window_highest_.resize(cells);
-    for (std::size_t c = 0; c < cells; ++c)
-      window_highest_[c] = *std::max_element(&highest[c], &highest[c] + kWidth);
+    window_highest_.assign(cells + 2 * kSplit[0], 0); // zeros after the last cell
+    run_on_threads(threads, [&](unsigned t) {
+      for (std::size_t c = cells * t / threads; c < cells * (t + 1) / threads; ++c)
+        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+          window_highest_[c] = std::max(window_highest_[c], owner_[k]);
+    });
+    // Windows of 2, 4, 8 and 9 cells, each pass in place (it reads ahead of what it writes).
+    for (const std::size_t step : {1, 2, 4, 1})
+      for (std::size_t c = 0; c < cells; ++c)
+        window_highest_[c] = std::max(window_highest_[c], window_highest_[c + step]);
   }
 
   std::ptrdiff_t coordinate(const double *p, int d) const {
@@ -427,9 +435,9 @@ private:
   double lo_[3] = {0, 0, 0};
   double inverse_[3] = {0, 0, 0}; // cells per length
   std::ptrdiff_t dims_[3] = {1, 1, 1};
-  std::vector<std::uint32_t> start_; // first sorted point of each cell, then the point count
-  std::vector<double> x_, y_, z_;    // the points in cell order
-  std::vector<std::uint32_t> owner_; // their particles
+  std::vector<std::uint32_t> start_;       // first sorted point of each cell, then the point count
+  std::unique_ptr<double[]> x_, y_, z_;    // the points in cell order
+  std::unique_ptr<std::uint32_t[]> owner_; // their particles
   std::vector<std::uint32_t> window_highest_;
 };
 
@@ -442,7 +450,7 @@ NeighbourLists find_neighbours(const Points &points, const Box *box, double cuto
     throw InputError("too many particles for the neighbour search: " + std::to_string(points.n));
   const Cloud cloud = make_cloud(points, box, cutoff);
   const double radius2 = cutoff * cutoff;
-  if (const std::optional<Grid> grid = Grid::make(cloud, cutoff))
+  if (const std::optional<Grid> grid = Grid::make(cloud, cutoff, threads))
     return collect_neighbours(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
       return grid->find(cloud.point(i).data(), i, radius2, near, found);
     });

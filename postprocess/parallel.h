@@ -1,12 +1,35 @@
-// Sums over many items on several threads that come out the same for any number of threads.
+// Work on several threads, and sums over many items that come out the same for any number of threads.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <thread>
 #include <vector>
 
 namespace sinter {
+
+// Runs work(t) for t = 0 .. threads - 1 concurrently, work(0) on the calling thread; rethrows the first
+// exception of any of them once all have ended.
+template <class Work> void run_on_threads(unsigned threads, const Work &work) {
+  std::vector<std::exception_ptr> errors(threads);
+  const auto run = [&](unsigned t) {
+    try {
+      work(t);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t)
+    pool.emplace_back(run, t);
+  run(0);
+  for (auto &thread : pool)
+    thread.join();
+  for (const std::exception_ptr &error : errors)
+    if (error)
+      std::rethrow_exception(error);
+}
 
 // Items per chunk of chunked_sum.
 inline constexpr std::size_t kSumChunk = std::size_t{1} << 15;
@@ -17,17 +40,12 @@ inline constexpr std::size_t kSumChunk = std::size_t{1} << 15;
 template <class Sum, class Part> Sum chunked_sum(std::size_t n, unsigned threads, const Part &part) {
   const std::size_t chunks = (n + kSumChunk - 1) / kSumChunk;
   std::vector<Sum> sums(chunks);
-  const std::size_t used = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(chunks, 1));
-  const auto run = [&](std::size_t t) {
+  const auto used =
+      static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(chunks, 1)));
+  run_on_threads(used, [&](unsigned t) {
     for (std::size_t c = chunks * t / used; c < chunks * (t + 1) / used; ++c)
       sums[c] = part(c * kSumChunk, std::min(n, (c + 1) * kSumChunk));
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < used; ++t)
-    pool.emplace_back(run, t);
-  run(0);
-  for (auto &thread : pool)
-    thread.join();
+  });
   Sum total{};
   for (const Sum &s : sums)
     total += s;
