@@ -11,7 +11,6 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -163,23 +162,24 @@ void insertion_sort(std::uint32_t *first, std::uint32_t *last) {
 // Returns them as sorted neighbour lists.
 template <class Query>
 NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &query) {
-  // Neighbours are written through a pointer into room made ahead, kRoom at a time (zeroed while in
-  // cache): push_back would store the vector's end after every one.
+  // Neighbours are written through a pointer into room made ahead, kRoom at a time: push_back would store
+  // the vector's end after every one.
   constexpr std::size_t kRoom = 1 << 15;
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n / 4096 + 1)));
+  const auto run_of = [&](unsigned t) { return std::pair{n * t / threads, n * (t + 1) / threads}; };
   NeighbourLists lists;
   lists.first.resize(n + 1);
-  std::vector<std::vector<std::uint32_t>> parts(threads); // the neighbours found by each thread
-  const auto work = [&](unsigned t) {
+  std::vector<UninitialisedVector<std::uint32_t>> parts(threads); // the neighbours found by each thread
+  run_on_threads(threads, [&](unsigned t) {
     std::vector<std::uint32_t> found;
-    std::vector<std::uint32_t> &part = parts[t];
+    UninitialisedVector<std::uint32_t> &part = parts[t];
     std::size_t used = 0;
-    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads,
-                      probe = begin + (end - begin) / 64;
+    const auto [begin, end] = run_of(t);
+    const std::size_t probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end; ++i) {
-      // Room for the neighbours of this thread (and for thread 0, which keeps its part, those of all),
-      // from those of its first queries and then some (pages that stay unused are never touched): saves
-      // the copies of a vector that grows by doubling.
+      // Room for the neighbours of this thread (and for thread 0, whose part becomes the whole list,
+      // those of all), from those of its first queries and then some (pages that stay unused are never
+      // touched): saves the copies of a vector that grows by doubling.
       if (i == probe && probe > begin)
         part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
       lists.first[i] = static_cast<std::uint32_t>(used);                     // within the part, shifted below
@@ -193,18 +193,25 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
         throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
     }
     part.resize(used);
-  };
-  run_on_threads(threads, work);
+  });
+  // The parts after the first appended to it, each thread moving its own part and shifting its offsets.
+  std::vector<std::size_t> base(threads + 1, 0);
+  for (unsigned t = 0; t < threads; ++t)
+    base[t + 1] = base[t] + parts[t].size();
+  if (base[threads] >= UINT32_MAX)
+    throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
   lists.neighbour = std::move(parts[0]);
-  for (unsigned t = 1; t < threads; ++t) {
-    const std::size_t base = lists.neighbour.size();
-    if (base + parts[t].size() >= UINT32_MAX)
-      throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
-    for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i)
-      lists.first[i] += static_cast<std::uint32_t>(base);
-    lists.neighbour.insert(lists.neighbour.end(), parts[t].begin(), parts[t].end());
-  }
-  lists.first[n] = static_cast<std::uint32_t>(lists.neighbour.size());
+  lists.neighbour.resize(base[threads]);
+  run_on_threads(threads, [&](unsigned t) {
+    if (t == 0)
+      return;
+    std::copy(parts[t].begin(), parts[t].end(),
+              lists.neighbour.begin() + static_cast<std::ptrdiff_t>(base[t]));
+    parts[t] = {};
+    for (auto [i, end] = run_of(t); i < end; ++i)
+      lists.first[i] += static_cast<std::uint32_t>(base[t]);
+  });
+  lists.first[n] = static_cast<std::uint32_t>(base[threads]);
   return lists;
 }
 
@@ -354,14 +361,12 @@ public:
     g.start_[ncells] = placed;
     // Left uninitialised (their pages are first touched by the threads that fill them), but for the 3
     // more read by near_avx2 beyond the last range.
-    g.x_.reset(new double[count + 3]);
-    g.y_.reset(new double[count + 3]);
-    g.z_.reset(new double[count + 3]);
-    g.owner_.reset(new std::uint32_t[count + 3]);
-    std::fill_n(&g.x_[count], 3, 0.0);
-    std::fill_n(&g.y_[count], 3, 0.0);
-    std::fill_n(&g.z_[count], 3, 0.0);
-    std::fill_n(&g.owner_[count], 3, 0u);
+    for (UninitialisedVector<double> *coordinate : {&g.x_, &g.y_, &g.z_}) {
+      coordinate->resize(count + 3);
+      std::fill_n(coordinate->begin() + static_cast<std::ptrdiff_t>(count), 3, 0.0);
+    }
+    g.owner_.resize(count + 3);
+    std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(count), 3, 0u);
     run_on_threads(threads, [&](unsigned t) {
       for (auto [k, end] = run_of(t); k < end; ++k) {
         const std::uint32_t slot = next[t][cell[k]]++;
@@ -403,7 +408,7 @@ public:
       }
     if (found.size() < candidates + 3)
       found.resize(2 * candidates + 3);
-    return near({x_.get(), y_.get(), z_.get(), owner_.get()}, q, query, radius2, begin, end, rows,
+    return near({x_.data(), y_.data(), z_.data(), owner_.data()}, q, query, radius2, begin, end, rows,
                 found.data());
   }
 
@@ -435,9 +440,9 @@ private:
   double lo_[3] = {0, 0, 0};
   double inverse_[3] = {0, 0, 0}; // cells per length
   std::ptrdiff_t dims_[3] = {1, 1, 1};
-  std::vector<std::uint32_t> start_;       // first sorted point of each cell, then the point count
-  std::unique_ptr<double[]> x_, y_, z_;    // the points in cell order
-  std::unique_ptr<std::uint32_t[]> owner_; // their particles
+  std::vector<std::uint32_t> start_;         // first sorted point of each cell, then the point count
+  UninitialisedVector<double> x_, y_, z_;    // the points in cell order
+  UninitialisedVector<std::uint32_t> owner_; // their particles
   std::vector<std::uint32_t> window_highest_;
 };
 

@@ -4,6 +4,9 @@
 #include "frame.h"
 
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 namespace sinter {
@@ -16,11 +19,24 @@ struct Points {
   std::size_t n = 0;
 };
 
+// std::allocator, but resize() leaves new elements of trivial types uninitialised: their memory is first
+// touched by whoever fills them (fresh pages cost more than filling them).
+template <class T> struct UninitialisedAllocator : std::allocator<T> {
+  template <class U> struct rebind { using other = UninitialisedAllocator<U>; };
+  UninitialisedAllocator() = default;
+  template <class U> UninitialisedAllocator(const UninitialisedAllocator<U> &) noexcept {}
+  template <class U> void construct(U *p) noexcept { ::new (static_cast<void *>(p)) U; }
+  template <class U, class... Args> void construct(U *p, Args &&...args) {
+    ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T> using UninitialisedVector = std::vector<T, UninitialisedAllocator<T>>;
+
 // The neighbours j > i of each particle i, in increasing order, in one array (compressed rows): those of
 // particle i are neighbour[first[i]] to neighbour[first[i + 1] - 1].
 struct NeighbourLists {
-  std::vector<std::uint32_t> first;     // n + 1 offsets (none for no particles)
-  std::vector<std::uint32_t> neighbour; // one entry per pair
+  std::vector<std::uint32_t> first;             // n + 1 offsets (none for no particles)
+  UninitialisedVector<std::uint32_t> neighbour; // one entry per pair
 
   std::size_t particles() const { return first.empty() ? 0 : first.size() - 1; }
   std::size_t pairs() const { return neighbour.size(); }
