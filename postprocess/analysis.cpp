@@ -216,7 +216,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
     throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
   const Points points{first.x.data(), first.y.data(), first.z.data(), n};
-  gyration0_ = gyration(points);
+  gyration0_ = gyration(points, options.threads);
   std::copy(gyration0_.centre, gyration0_.centre + 3, centre_);
   neighbours_ =
       search(first, points, periodic_box(first), options.cutoff_factor * mean_radius_, options.threads);
@@ -390,7 +390,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
   {
     Stopwatch watch(times.volume);
     if (options_.volume == VolumeMethod::Gyration || box == nullptr)
-      now = gyration(points);
+      now = gyration(points, options_.threads);
     const double v = volume(frame, points, now);
     m.densification = v > 0 && volume0_ > 0 ? volume0_ / v - 1 : kNaN;
   }

@@ -1,5 +1,7 @@
 #include "volume.h"
 
+#include "parallel.h"
+
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
@@ -8,30 +10,52 @@ extern "C" {
 
 namespace sinter {
 
-Gyration gyration(const Points &p) {
+namespace {
+
+// Sums of up to six values, for chunked_sum.
+struct Sums {
+  double value[6] = {0, 0, 0, 0, 0, 0};
+  Sums &operator+=(const Sums &other) {
+    for (int k = 0; k < 6; ++k)
+      value[k] += other.value[k];
+    return *this;
+  }
+};
+
+} // namespace
+
+Gyration gyration(const Points &p, unsigned threads) {
   Gyration g;
   if (p.n == 0)
     return g;
-  double *c = g.centre;
-  for (std::size_t i = 0; i < p.n; ++i) {
-    c[0] += p.x[i];
-    c[1] += p.y[i];
-    c[2] += p.z[i];
-  }
   const double n = static_cast<double>(p.n);
+  const Sums sums = chunked_sum<Sums>(p.n, threads, [&](std::size_t begin, std::size_t end) {
+    double x = 0, y = 0, z = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      x += p.x[i];
+      y += p.y[i];
+      z += p.z[i];
+    }
+    return Sums{{x, y, z}};
+  });
+  double *c = g.centre;
   for (int d = 0; d < 3; ++d)
-    c[d] /= n;
-  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  for (std::size_t i = 0; i < p.n; ++i) {
-    const double dx = p.x[i] - c[0], dy = p.y[i] - c[1], dz = p.z[i] - c[2];
-    xx += dx * dx;
-    xy += dx * dy;
-    xz += dx * dz;
-    yy += dy * dy;
-    yz += dy * dz;
-    zz += dz * dz;
-  }
-  xx /= n, xy /= n, xz /= n, yy /= n, yz /= n, zz /= n;
+    c[d] = sums.value[d] / n;
+  const Sums second = chunked_sum<Sums>(p.n, threads, [&](std::size_t begin, std::size_t end) {
+    double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double dx = p.x[i] - c[0], dy = p.y[i] - c[1], dz = p.z[i] - c[2];
+      xx += dx * dx;
+      xy += dx * dy;
+      xz += dx * dz;
+      yy += dy * dy;
+      yz += dy * dz;
+      zz += dz * dz;
+    }
+    return Sums{{xx, xy, xz, yy, yz, zz}};
+  });
+  const double xx = second.value[0] / n, xy = second.value[1] / n, xz = second.value[2] / n,
+               yy = second.value[3] / n, yz = second.value[4] / n, zz = second.value[5] / n;
   g.determinant = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
   return g;
 }

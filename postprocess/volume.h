@@ -10,9 +10,9 @@ struct Gyration {
   double determinant = 0;       // det G, G = <(r - <r>)(r - <r>)^T>
 };
 
-// Centroid and gyration tensor determinant of the centres. For a compact that keeps its shape, V is
-// proportional to sqrt(det G).
-Gyration gyration(const Points &points);
+// Centroid and gyration tensor determinant of the centres, summed on `threads` threads (the same for any
+// number). For a compact that keeps its shape, V is proportional to sqrt(det G).
+Gyration gyration(const Points &points, unsigned threads = 1);
 
 // Volume of the convex hull of the centres (qhull); 0 when the centres are fewer than 4 or coplanar.
 double hull_volume(const Points &points);
