@@ -205,8 +205,7 @@ std::uint32_t IdIndex::find(std::int64_t id) const {
   return offset < table_.size() ? table_[offset] : kAbsent;
 }
 
-Analysis::Analysis(const Frame &first, const AnalysisOptions &options)
-    : options_(options) {
+Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options_(options) {
   const std::size_t n = first.size();
   if (n == 0)
     throw InputError(where(first) + ": the first frame has no particles");
@@ -319,19 +318,29 @@ void Analysis::gather(const Frame &frame) {
 // makes max|w| small for a uniformly shrinking compact; the bound holds for any s. Free compacts only:
 // the minimum image of periodic boxes breaks the argument.
 bool still_holds_contacts(const Points &then, const Gyration &gyration_then, double reach, const Points &now,
-                          const Gyration &gyration_now, double contact_range) {
+                          const Gyration &gyration_now, double contact_range, unsigned threads) {
   const double s = gyration_now.determinant > 0 && gyration_then.determinant > 0
                        ? std::pow(gyration_now.determinant / gyration_then.determinant, 1.0 / 6)
                        : 1.0;
   const double *c = gyration_now.centre, *c_then = gyration_then.centre;
-  double max_w2 = 0;
-  for (std::size_t k = 0; k < now.n; ++k) {
-    const double w[3] = {now.x[k] - c[0] - s * (then.x[k] - c_then[0]),
-                         now.y[k] - c[1] - s * (then.y[k] - c_then[1]),
-                         now.z[k] - c[2] - s * (then.z[k] - c_then[2])};
-    max_w2 = std::max(max_w2, w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-  }
-  return s * reach - 2 * std::sqrt(max_w2) >= contact_range;
+  struct Largest { // chunked_sum's "sum" of chunks: their largest value
+    double value = 0;
+    Largest &operator+=(const Largest &other) {
+      value = std::max(value, other.value);
+      return *this;
+    }
+  };
+  const Largest max_w2 = chunked_sum<Largest>(now.n, threads, [&](std::size_t begin, std::size_t end) {
+    double largest = 0;
+    for (std::size_t k = begin; k < end; ++k) {
+      const double w[3] = {now.x[k] - c[0] - s * (then.x[k] - c_then[0]),
+                           now.y[k] - c[1] - s * (then.y[k] - c_then[1]),
+                           now.z[k] - c[2] - s * (then.z[k] - c_then[2])};
+      largest = std::max(largest, w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    }
+    return Largest{largest};
+  });
+  return s * reach - 2 * std::sqrt(max_w2.value) >= contact_range;
 }
 
 bool Analysis::reference_holds_contacts(const Points &points, const Box *box, const Gyration &now,
@@ -342,7 +351,7 @@ bool Analysis::reference_holds_contacts(const Points &points, const Box *box, co
     return false;
   const Points then{ref.x.data(), ref.y.data(), ref.z.data(), ref.size()};
   if (box == nullptr)
-    return still_holds_contacts(then, gyration0_, cutoff, points, now, contact_range);
+    return still_holds_contacts(then, gyration0_, cutoff, points, now, contact_range, options_.threads);
   // In a periodic box only at the reference positions themselves (the first frame).
   return cutoff >= contact_range && std::equal(points.x, points.x + points.n, ref.x.begin()) &&
          std::equal(points.y, points.y + points.n, ref.y.begin()) &&
@@ -354,7 +363,7 @@ const NeighbourLists &Analysis::candidates(const Frame &frame, const Points &poi
   ContactCandidates &c = candidates_;
   if (c.built && box == nullptr && c.members == gathered_ &&
       still_holds_contacts({c.x.data(), c.y.data(), c.z.data(), c.x.size()}, c.gyration, c.reach, points, now,
-                           contact_range))
+                           contact_range, options_.threads))
     return c.lists;
   // Periodic boxes search every frame, for the contact range itself.
   c.reach = box != nullptr ? contact_range : contact_range + kSkin * mean_radius_;
