@@ -145,21 +145,9 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   return cloud;
 }
 
-// Sorts the few particles found by one query, which come nearly sorted (the cells of a range hold their
-// points in particle order), where std::sort would spend more on its set-up.
-void insertion_sort(std::uint32_t *first, std::uint32_t *last) {
-  for (std::uint32_t *k = first; k != last; ++k) {
-    const std::uint32_t value = *k;
-    std::uint32_t *hole = k;
-    for (; hole != first && hole[-1] > value; --hole)
-      *hole = hole[-1];
-    *hole = value;
-  }
-}
-
 // Runs query(i, found) for every particle i on `threads` threads; a call leaves the particles j > i
 // paired with particle i at the front of `found` (a buffer of each thread) and returns their number.
-// Returns them as sorted neighbour lists.
+// Returns them as neighbour lists.
 template <class Query>
 NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &query) {
   // Neighbours are written through a pointer into room made ahead, kRoom at a time: push_back would store
@@ -184,7 +172,6 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
         part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
       lists.first[i] = static_cast<std::uint32_t>(used);                     // within the part, shifted below
       const std::size_t count = query(static_cast<std::uint32_t>(i), found); // may resize `found`
-      insertion_sort(found.data(), found.data() + count);
       if (used + count > part.size())
         part.resize(used + count + kRoom);
       std::copy(found.data(), found.data() + count, part.data() + used);

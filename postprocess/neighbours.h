@@ -32,8 +32,9 @@ template <class T> struct UninitialisedAllocator : std::allocator<T> {
 };
 template <class T> using UninitialisedVector = std::vector<T, UninitialisedAllocator<T>>;
 
-// The neighbours j > i of each particle i, in increasing order, in one array (compressed rows): those of
-// particle i are neighbour[first[i]] to neighbour[first[i + 1] - 1].
+// The neighbours j > i of each particle i in one array (compressed rows): those of particle i are
+// neighbour[first[i]] to neighbour[first[i + 1] - 1], in the order the search met them (which depends on
+// the points only, not on the number of threads).
 struct NeighbourLists {
   std::vector<std::uint32_t> first;             // n + 1 offsets (none for no particles)
   UninitialisedVector<std::uint32_t> neighbour; // one entry per pair

@@ -293,7 +293,7 @@ Frame random_in_tilted_box(std::size_t n, double tilt, std::mt19937_64 &rng) {
   return f;
 }
 
-// The pairs of find_neighbours, in the order of its lists.
+// The pairs of find_neighbours, sorted by i and then j.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_of(const Frame &f, const Box *box, double cutoff,
                                                               unsigned threads) {
   const NeighbourLists lists =
@@ -306,6 +306,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_of(const Frame &f, co
       pairs.emplace_back(i, lists.neighbour[k]);
   }
   EXPECT_EQ(pairs.size(), lists.pairs());
+  std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
 
@@ -330,7 +331,7 @@ TEST(Neighbours, PairsAcrossPeriodicFacesAndTriclinicCellsMatchBruteForce) {
   }
 }
 
-// All pairs closer than the cutoff, as find_pairs computes the squared distance, sorted by i and j.
+// All pairs closer than the cutoff, as find_neighbours computes the squared distance, sorted by i and j.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Frame &f, double cutoff) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::uint32_t i = 0; i < f.size(); ++i)
@@ -342,7 +343,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Fra
   return pairs;
 }
 
-TEST(Neighbours, GridAndKdTreeFindExactlyTheBruteForcePairsInOrder) {
+TEST(Neighbours, GridAndKdTreeFindExactlyTheBruteForcePairs) {
   // Uniform, clustered (many pairs at distances near the cutoff: a lattice of the cutoff's spacing) and
   // flat sets; each again with a far outlier appended, which makes the grid too sparse and find_pairs
   // takes the kd-tree.
