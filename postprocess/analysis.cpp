@@ -211,32 +211,58 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
     throw InputError(where(first) + ": the first frame has no particles");
   if (options.remove_rotation && periodic_box(first) != nullptr)
     throw InputError(where(first) + ": --remove-rotation needs a free compact, but the box is periodic");
-  if (const auto duplicate = index_of_id_.assign(first.id))
-    throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
-  const Points points{first.x.data(), first.y.data(), first.z.data(), n};
+  const double cutoff = options.cutoff_factor * mean_radius_;
+  // The reference holds the first frame's particles in an order in space (cells of r_c), in which the
+  // neighbours of a particle lie near it in memory: the passes over the pairs then read positions from
+  // the cache whatever the order of the dump (LIGGGHTS numbers particles as they were inserted, at
+  // random places).
+  order_ = spatial_order({first.x.data(), first.y.data(), first.z.data(), n}, cutoff, options.threads);
+  identity_order_ = true;
+  for (std::size_t r = 0; r < n && identity_order_; ++r)
+    identity_order_ = order_[r] == r;
+  file_ids_ = first.id;
+  Frame &ref = reference_;
+  ref.source = first.source;
+  ref.step = first.step;
+  ref.box = first.box;
+  ref.unwrapped = first.unwrapped;
+  ref.resize(n);
+  ref.type.resize(first.type.empty() ? 0 : n);
+  for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
+    for (std::size_t r = begin; r < end; ++r) {
+      const std::uint32_t k = order_[r];
+      ref.id[r] = first.id[k];
+      ref.x[r] = first.x[k];
+      ref.y[r] = first.y[k];
+      ref.z[r] = first.z[k];
+      ref.radius[r] = first.radius[k];
+      if (!first.type.empty())
+        ref.type[r] = first.type[k];
+    }
+  });
+  if (const auto duplicate = index_of_id_.assign(ref.id))
+    throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
+  const Points points{ref.x.data(), ref.y.data(), ref.z.data(), n};
   gyration0_ = gyration(points, options.threads);
   std::copy(gyration0_.centre, gyration0_.centre + 3, centre_);
-  neighbours_ =
-      search(first, points, periodic_box(first), options.cutoff_factor * mean_radius_, options.threads);
-  volume0_ = volume(first, points, gyration0_);
+  const Box *box = periodic_box(ref);
+  neighbours_ = search(ref, points, box, cutoff, options.threads);
+  volume0_ = volume(ref, points, gyration0_);
   // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:
   // the mean over the neighbours of up to kSample particles spread over the first frame.
   constexpr std::size_t kSample = 1024;
-  const Box *box = periodic_box(first);
   Moments sample;
   for (std::size_t s = 0; s < std::min(n, kSample); ++s) {
     const std::size_t i = s * n / std::min(n, kSample);
     for (std::uint32_t k = neighbours_.first[i]; k < neighbours_.first[i + 1]; ++k) {
       double d[3];
-      separation(box, first.x.data(), first.y.data(), first.z.data(), static_cast<std::uint32_t>(i),
+      separation(box, ref.x.data(), ref.y.data(), ref.z.data(), static_cast<std::uint32_t>(i),
                  neighbours_.neighbour[k], d);
       sample.add(norm(d) * (options.raw_variance ? 1 : 1 / mean_radius_));
     }
   }
   distance_shift_ = sample.count > 0 ? sample.sum / static_cast<double>(sample.count) : 0;
-  // Copied last, into memory that the search has freed: fresh pages cost more than the copy.
-  reference_ = first;
 }
 
 double Analysis::volume(const Frame &frame, const Points &points, const Gyration &now) const {
@@ -256,16 +282,35 @@ double Analysis::volume(const Frame &frame, const Points &points, const Gyration
 void Analysis::gather(const Frame &frame) {
   const std::size_t nref = reference_.size();
   gathered_.clear();
-  if (frame.id == reference_.id) {
+  if (frame.id == file_ids_) {
+    // The first frame's ids in its order (LIGGGHTS writes them so with dump_modify sort id): the
+    // positions are taken into the reference order by its permutation, without looking the ids up.
     slot_.resize(nref);
     std::iota(slot_.begin(), slot_.end(), 0u);
     gathered_.assign(slot_.begin(), slot_.end());
-    same_ids_ = true;
-    current_ = {frame.x.data(), frame.y.data(), frame.z.data(), nref};
-    radius_ = frame.radius.data();
+    reference_order_ = true;
+    if (identity_order_) {
+      current_ = {frame.x.data(), frame.y.data(), frame.z.data(), nref};
+      radius_ = frame.radius.data();
+      return;
+    }
+    for (UninitialisedVector<double> *values : {&gx_, &gy_, &gz_, &gr_})
+      values->resize(nref);
+    for_each_range(nref, useful_threads(nref, options_.threads),
+                   [&](unsigned, std::size_t begin, std::size_t end) {
+                     for (std::size_t r = begin; r < end; ++r) {
+                       const std::uint32_t k = order_[r];
+                       gx_[r] = frame.x[k];
+                       gy_[r] = frame.y[k];
+                       gz_[r] = frame.z[k];
+                       gr_[r] = frame.radius[k];
+                     }
+                   });
+    current_ = {gx_.data(), gy_.data(), gz_.data(), nref};
+    radius_ = gr_.data();
     return;
   }
-  same_ids_ = false;
+  reference_order_ = false;
   slot_.assign(nref, kAbsent);
   std::vector<std::int64_t> unknown;
   for (std::size_t k = 0; k < frame.size(); ++k) {
@@ -278,7 +323,7 @@ void Analysis::gather(const Frame &frame) {
       throw InputError(where(frame) + ": duplicate id " + std::to_string(frame.id[k]));
     slot_[r] = static_cast<std::uint32_t>(k);
   }
-  std::vector<std::int64_t> missing;
+  std::vector<std::uint32_t> missing; // first-frame indices
   gx_.clear();
   gy_.clear();
   gz_.clear();
@@ -286,7 +331,7 @@ void Analysis::gather(const Frame &frame) {
   for (std::size_t r = 0; r < nref; ++r) {
     const std::uint32_t k = slot_[r];
     if (k == kAbsent) {
-      missing.push_back(reference_.id[r]);
+      missing.push_back(order_[r]);
       continue;
     }
     slot_[r] = static_cast<std::uint32_t>(gathered_.size());
@@ -300,10 +345,14 @@ void Analysis::gather(const Frame &frame) {
   radius_ = gr_.data();
   if (options_.intersect)
     return;
-  if (!missing.empty())
+  if (!missing.empty()) {
+    std::sort(missing.begin(), missing.end()); // named in the first frame's order
+    std::vector<std::int64_t> ids;
+    for (const std::uint32_t k : missing)
+      ids.push_back(file_ids_[k]);
     throw InputError(where(frame) + ": " + std::to_string(missing.size()) +
-                     " ids of the first frame are missing: " + list_ids(missing) +
-                     " (--intersect drops them)");
+                     " ids of the first frame are missing: " + list_ids(ids) + " (--intersect drops them)");
+  }
   if (!unknown.empty())
     throw InputError(where(frame) + ": " + std::to_string(unknown.size()) +
                      " ids are not in the first frame: " + list_ids(unknown) + " (--intersect drops them)");
@@ -496,7 +545,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
       if (fields != nullptr)
         distance_changes(slot);
     };
-    if (same_ids_)
+    if (reference_order_)
       measure([](std::uint32_t r) { return r; });
     else
       measure([&](std::uint32_t r) { return slot_[r]; });
@@ -579,8 +628,37 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     fields->y.assign(points.y, points.y + n);
     fields->z.assign(points.z, points.z + n);
     fields->radius.assign(radius_, radius_ + n);
+    in_first_frame_order(*fields);
   }
   return m;
+}
+
+void Analysis::in_first_frame_order(ParticleFields &fields) const {
+  if (identity_order_)
+    return;
+  // The gathered index of each analysed particle, in the first frame's order.
+  std::vector<std::uint32_t> at(reference_.size(), kAbsent), gathered_index;
+  for (std::size_t k = 0; k < gathered_.size(); ++k)
+    at[order_[gathered_[k]]] = static_cast<std::uint32_t>(k);
+  for (const std::uint32_t k : at)
+    if (k != kAbsent)
+      gathered_index.push_back(k);
+  const auto reorder = [&](auto &values, std::size_t components) {
+    if (values.empty())
+      return;
+    auto in_order = values;
+    for (std::size_t m = 0; m < gathered_index.size(); ++m)
+      for (std::size_t c = 0; c < components; ++c)
+        in_order[components * m + c] = values[components * gathered_index[m] + c];
+    values = std::move(in_order);
+  };
+  reorder(fields.id, 1);
+  reorder(fields.type, 1);
+  for (std::vector<double> *values :
+       {&fields.x, &fields.y, &fields.z, &fields.radius, &fields.theta_deg, &fields.distance_change})
+    reorder(*values, 1);
+  reorder(fields.coordination, 1);
+  reorder(fields.displacement, 3);
 }
 
 } // namespace sinter

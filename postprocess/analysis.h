@@ -107,12 +107,17 @@ private:
   // The contact candidates of this frame: the kept ones, or those of a new search.
   const NeighbourLists &candidates(const Frame &frame, const Points &points, const Box *box,
                                    const Gyration &now, double contact_range);
+  // Puts per-particle fields, computed in the gathered order, into that of the first frame.
+  void in_first_frame_order(ParticleFields &fields) const;
   // `now`: the gyration of the points (read for VolumeMethod::Gyration).
   double volume(const Frame &frame, const Points &points, const Gyration &now) const;
 
   AnalysisOptions options_;
-  Frame reference_;
-  IdIndex index_of_id_;
+  Frame reference_;                          // the first frame in the order order_
+  UninitialisedVector<std::uint32_t> order_; // first-frame index of each reference particle
+  bool identity_order_ = false;              // order_[r] == r
+  std::vector<std::int64_t> file_ids_;       // the first frame's ids in its own order
+  IdIndex index_of_id_;                      // id -> reference index
   double mean_radius_ = 0;
   double centre_[3] = {0, 0, 0};
   Gyration gyration0_;        // of the first frame
@@ -121,12 +126,12 @@ private:
   double volume0_ = 0;
 
   // The current frame restricted to reference particles, in reference order.
-  bool same_ids_ = false;                 // the frame holds the reference's ids in its order
-  std::vector<std::uint32_t> slot_;       // reference index -> gathered index or kAbsent
-  std::vector<std::uint32_t> gathered_;   // gathered index -> reference index
-  std::vector<double> gx_, gy_, gz_, gr_; // storage, when the frame's ids differ from the reference's
-  Points current_;                        // the gathered positions (the frame's own when the ids agree)
-  const double *radius_ = nullptr;        // and radii
+  bool reference_order_ = false;        // every reference particle is there, gathered index = reference index
+  std::vector<std::uint32_t> slot_;     // reference index -> gathered index or kAbsent
+  std::vector<std::uint32_t> gathered_; // gathered index -> reference index
+  UninitialisedVector<double> gx_, gy_, gz_, gr_; // storage, unless the frame is in the reference order
+  Points current_;                 // the gathered positions (the frame's own when the ids agree)
+  const double *radius_ = nullptr; // and radii
 
   ContactCandidates candidates_;
   std::size_t neighbour_searches_ = 0;

@@ -154,15 +154,13 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
   // the vector's end after every one.
   constexpr std::size_t kRoom = 1 << 15;
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n / 4096 + 1)));
-  const auto run_of = [&](unsigned t) { return std::pair{n * t / threads, n * (t + 1) / threads}; };
   NeighbourLists lists;
   lists.first.resize(n + 1);
   std::vector<UninitialisedVector<std::uint32_t>> parts(threads); // the neighbours found by each thread
-  run_on_threads(threads, [&](unsigned t) {
+  for_each_range(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
     std::vector<std::uint32_t> found;
     UninitialisedVector<std::uint32_t> &part = parts[t];
     std::size_t used = 0;
-    const auto [begin, end] = run_of(t);
     const std::size_t probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end; ++i) {
       // Room for the neighbours of this thread (and for thread 0, whose part becomes the whole list,
@@ -189,13 +187,13 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
     throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
   lists.neighbour = std::move(parts[0]);
   lists.neighbour.resize(base[threads]);
-  run_on_threads(threads, [&](unsigned t) {
+  for_each_range(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
     if (t == 0)
       return;
     std::copy(parts[t].begin(), parts[t].end(),
               lists.neighbour.begin() + static_cast<std::ptrdiff_t>(base[t]));
     parts[t] = {};
-    for (auto [i, end] = run_of(t); i < end; ++i)
+    for (std::size_t i = begin; i < end; ++i)
       lists.first[i] += static_cast<std::uint32_t>(base[t]);
   });
   lists.first[n] = static_cast<std::uint32_t>(base[threads]);
@@ -283,6 +281,82 @@ NearKernel near_kernel() {
   return near_scalar;
 }
 
+// Points binned into a uniform grid of cells of edges edge[d] (a little more) over their bounding box:
+// the cells in row-major order (x fastest), the points of each cell in increasing order (a stable
+// counting sort on up to `threads` threads, each with a contiguous run of points: each counts its points
+// in every cell; a cell's points start after those of the cells before it and, within the cell, those of
+// a thread after those of the threads before it). Empty when the points fill their bounding box too
+// sparsely (more than 8 cells per point, e.g. with far outliers).
+struct Binning {
+  double lo[3] = {0, 0, 0};
+  double inverse[3] = {0, 0, 0}; // cells per length
+  std::ptrdiff_t dims[3] = {1, 1, 1};
+  std::vector<std::uint32_t> start;         // first slot of each cell, then the point count
+  UninitialisedVector<std::uint32_t> point; // the point in each slot
+
+  static std::optional<Binning> make(const Points &p, const double (&edge)[3], unsigned threads) {
+    constexpr double kMargin = 1e-6;
+    constexpr double kMaxCellsPerAxis = 1 << 21;
+    Binning b;
+    const std::size_t count = p.n;
+    if (count == 0)
+      return std::nullopt;
+    double hi[3] = {p.x[0], p.y[0], p.z[0]};
+    std::copy(hi, hi + 3, b.lo);
+    for (std::size_t k = 0; k < count; ++k) {
+      const double r[3] = {p.x[k], p.y[k], p.z[k]};
+      for (int d = 0; d < 3; ++d) {
+        b.lo[d] = r[d] < b.lo[d] ? r[d] : b.lo[d];
+        hi[d] = r[d] > hi[d] ? r[d] : hi[d];
+      }
+    }
+    double cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      b.inverse[d] = 1 / (edge[d] * (1 + kMargin));
+      const double extent = (hi[d] - b.lo[d]) * b.inverse[d];
+      if (!(extent < kMaxCellsPerAxis))
+        return std::nullopt;
+      b.dims[d] = static_cast<std::ptrdiff_t>(extent) + 1;
+      cells *= static_cast<double>(b.dims[d]);
+    }
+    if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
+      return std::nullopt;
+    const auto ncells = static_cast<std::size_t>(cells);
+    threads = useful_threads(count, threads);
+    std::vector<std::uint32_t> cell(count);
+    std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
+    for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+      next[t].assign(ncells, 0);
+      for (std::size_t k = begin; k < end; ++k) {
+        const double r[3] = {p.x[k], p.y[k], p.z[k]};
+        cell[k] = static_cast<std::uint32_t>(b.cell_of(r));
+        ++next[t][cell[k]];
+      }
+    });
+    b.start.resize(ncells + 1);
+    std::uint32_t placed = 0;
+    for (std::size_t c = 0; c < ncells; ++c) {
+      b.start[c] = placed;
+      for (std::vector<std::uint32_t> &slots : next)
+        placed += std::exchange(slots[c], placed);
+    }
+    b.start[ncells] = placed;
+    b.point.resize(count);
+    for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        b.point[next[t][cell[k]]++] = static_cast<std::uint32_t>(k);
+    });
+    return b;
+  }
+
+  std::ptrdiff_t coordinate(const double *p, int d) const {
+    return std::min(dims[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo[d]) * inverse[d]));
+  }
+  std::ptrdiff_t cell_of(const double *p) const {
+    return (coordinate(p, 2) * dims[1] + coordinate(p, 1)) * dims[0] + coordinate(p, 0);
+  }
+};
+
 // The points of a cloud sorted into a uniform grid of cells of edge cutoff / kSplit[d] along axis d (a
 // little more): a point within the cutoff of another lies at most kSplit[d] cells away along axis d, also
 // after the rounding of the cell coordinates, which stays far below the margin for grids of at most 2^21
@@ -297,55 +371,14 @@ public:
   // Empty when the points fill their bounding box too sparsely for a grid (far outliers): then the
   // kd-tree is the better search.
   static std::optional<Grid> make(const Cloud &cloud, double cutoff, unsigned threads) {
-    constexpr double kMargin = 1e-6;
-    constexpr double kMaxCellsPerAxis = 1 << 21;
+    const double edge[3] = {cutoff / kSplit[0], cutoff / kSplit[1], cutoff / kSplit[2]};
+    std::optional<Binning> bins = Binning::make(cloud.points, edge, threads);
+    if (!bins)
+      return std::nullopt;
     Grid g;
+    g.bins_ = std::move(*bins);
     const Points &p = cloud.points;
     const std::size_t count = p.n;
-    double hi[3] = {p.x[0], p.y[0], p.z[0]};
-    std::copy(hi, hi + 3, g.lo_);
-    for (std::size_t k = 0; k < count; ++k) {
-      const double r[3] = {p.x[k], p.y[k], p.z[k]};
-      for (int d = 0; d < 3; ++d) {
-        g.lo_[d] = r[d] < g.lo_[d] ? r[d] : g.lo_[d];
-        hi[d] = r[d] > hi[d] ? r[d] : hi[d];
-      }
-    }
-    double cells = 1;
-    for (int d = 0; d < 3; ++d) {
-      g.inverse_[d] = kSplit[d] / (cutoff * (1 + kMargin));
-      const double extent = (hi[d] - g.lo_[d]) * g.inverse_[d];
-      if (!(extent < kMaxCellsPerAxis))
-        return std::nullopt;
-      g.dims_[d] = static_cast<std::ptrdiff_t>(extent) + 1;
-      cells *= static_cast<double>(g.dims_[d]);
-    }
-    if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
-      return std::nullopt;
-    // Stable counting sort of the points by cell on up to `threads` threads, each with a contiguous run
-    // of points: each thread counts its points in every cell; a cell's points start after those of the
-    // cells before it and, within the cell, those of a thread after those of the threads before it.
-    const auto ncells = static_cast<std::size_t>(cells);
-    threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(count / 65536 + 1)));
-    const auto run_of = [&](unsigned t) { return std::pair{count * t / threads, count * (t + 1) / threads}; };
-    std::vector<std::uint32_t> cell(count);
-    std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
-    run_on_threads(threads, [&](unsigned t) {
-      next[t].assign(ncells, 0);
-      for (auto [k, end] = run_of(t); k < end; ++k) {
-        const double r[3] = {p.x[k], p.y[k], p.z[k]};
-        cell[k] = static_cast<std::uint32_t>(g.cell_of(r));
-        ++next[t][cell[k]];
-      }
-    });
-    g.start_.resize(ncells + 1);
-    std::uint32_t placed = 0;
-    for (std::size_t c = 0; c < ncells; ++c) {
-      g.start_[c] = placed;
-      for (std::vector<std::uint32_t> &slots : next)
-        placed += std::exchange(slots[c], placed);
-    }
-    g.start_[ncells] = placed;
     // Left uninitialised (their pages are first touched by the threads that fill them), but for the 3
     // more read by near_avx2 beyond the last range.
     for (UninitialisedVector<double> *coordinate : {&g.x_, &g.y_, &g.z_}) {
@@ -354,9 +387,10 @@ public:
     }
     g.owner_.resize(count + 3);
     std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(count), 3, 0u);
-    run_on_threads(threads, [&](unsigned t) {
-      for (auto [k, end] = run_of(t); k < end; ++k) {
-        const std::uint32_t slot = next[t][cell[k]]++;
+    threads = useful_threads(count, threads);
+    for_each_range(count, threads, [&](unsigned, std::size_t begin, std::size_t end) {
+      for (std::size_t slot = begin; slot < end; ++slot) {
+        const std::uint32_t k = g.bins_.point[slot];
         g.x_[slot] = p.x[k];
         g.y_[slot] = p.y[k];
         g.z_[slot] = p.z[k];
@@ -374,9 +408,9 @@ public:
     constexpr int kRows = (2 * kSplit[1] + 1) * (2 * kSplit[2] + 1);
     std::ptrdiff_t first[3], last[3];
     for (int d = 0; d < 3; ++d) {
-      const std::ptrdiff_t c = coordinate(q, d);
+      const std::ptrdiff_t c = bins_.coordinate(q, d);
       first[d] = std::max<std::ptrdiff_t>(0, c - kSplit[d]);
-      last[d] = std::min(dims_[d] - 1, c + kSplit[d]);
+      last[d] = std::min(bins_.dims[d] - 1, c + kSplit[d]);
     }
     // The cells of a row along x are consecutive in the sorted points. Rows of particles below `query`
     // only are skipped: in a dump ordered in space (a lattice, LIGGGHTS' sorted atoms), about half.
@@ -385,11 +419,11 @@ public:
     std::size_t candidates = 0;
     for (std::ptrdiff_t z = first[2]; z <= last[2]; ++z)
       for (std::ptrdiff_t y = first[1]; y <= last[1]; ++y) {
-        const std::ptrdiff_t row = (z * dims_[1] + y) * dims_[0];
+        const std::ptrdiff_t row = (z * bins_.dims[1] + y) * bins_.dims[0];
         if (window_highest_[static_cast<std::size_t>(row + first[0])] <= query)
           continue;
-        begin[rows] = start_[static_cast<std::size_t>(row + first[0])];
-        end[rows] = start_[static_cast<std::size_t>(row + last[0] + 1)];
+        begin[rows] = bins_.start[static_cast<std::size_t>(row + first[0])];
+        end[rows] = bins_.start[static_cast<std::size_t>(row + last[0] + 1)];
         candidates += end[rows] - begin[rows];
         ++rows;
       }
@@ -404,11 +438,12 @@ private:
   // that of any row of a query starting at cell c (which may end earlier, at the end of the grid's row).
   void find_window_highest(unsigned threads) {
     static_assert(kSplit[0] == 4, "the passes below make windows of 9 cells");
-    const std::size_t cells = start_.size() - 1;
+    const std::vector<std::uint32_t> &start = bins_.start;
+    const std::size_t cells = start.size() - 1;
     window_highest_.assign(cells + 2 * kSplit[0], 0); // zeros after the last cell
-    run_on_threads(threads, [&](unsigned t) {
-      for (std::size_t c = cells * t / threads; c < cells * (t + 1) / threads; ++c)
-        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+    for_each_range(cells, threads, [&](unsigned, std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c)
+        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
           window_highest_[c] = std::max(window_highest_[c], owner_[k]);
     });
     // Windows of 2, 4, 8 and 9 cells, each pass in place (it reads ahead of what it writes).
@@ -417,23 +452,23 @@ private:
         window_highest_[c] = std::max(window_highest_[c], window_highest_[c + step]);
   }
 
-  std::ptrdiff_t coordinate(const double *p, int d) const {
-    return std::min(dims_[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo_[d]) * inverse_[d]));
-  }
-  std::ptrdiff_t cell_of(const double *p) const {
-    return (coordinate(p, 2) * dims_[1] + coordinate(p, 1)) * dims_[0] + coordinate(p, 0);
-  }
-
-  double lo_[3] = {0, 0, 0};
-  double inverse_[3] = {0, 0, 0}; // cells per length
-  std::ptrdiff_t dims_[3] = {1, 1, 1};
-  std::vector<std::uint32_t> start_;         // first sorted point of each cell, then the point count
+  Binning bins_;
   UninitialisedVector<double> x_, y_, z_;    // the points in cell order
   UninitialisedVector<std::uint32_t> owner_; // their particles
   std::vector<std::uint32_t> window_highest_;
 };
 
 } // namespace
+
+UninitialisedVector<std::uint32_t> spatial_order(const Points &points, double cell, unsigned threads) {
+  if (points.n >= UINT32_MAX)
+    throw InputError("too many particles for the neighbour search: " + std::to_string(points.n));
+  if (std::optional<Binning> bins = Binning::make(points, {cell, cell, cell}, threads))
+    return std::move(bins->point);
+  UninitialisedVector<std::uint32_t> order(points.n);
+  std::iota(order.begin(), order.end(), 0u);
+  return order;
+}
 
 NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads) {
   if (points.n == 0)

@@ -43,6 +43,11 @@ struct NeighbourLists {
   std::size_t pairs() const { return neighbour.size(); }
 };
 
+// An order of the points in which near ones are near: order[k] is the k-th point, by cells of edge `cell`
+// in row-major order and by index within a cell (by index alone when the points fill their bounding box
+// too sparsely for cells, e.g. with far outliers).
+UninitialisedVector<std::uint32_t> spatial_order(const Points &points, double cell, unsigned threads);
+
 // All unordered pairs of points closer than `cutoff`, each once as a neighbour j > i of particle i. Along
 // the periodic directions of `box` (may be null) distances follow the minimum-image convention; the box
 // must then be wider than 2 * cutoff there (InputError otherwise). Points that fill their bounding box

@@ -31,6 +31,17 @@ template <class Work> void run_on_threads(unsigned threads, const Work &work) {
       std::rethrow_exception(error);
 }
 
+// The threads worth starting for n items of light work: at most one per 2^16 items.
+inline unsigned useful_threads(std::size_t n, unsigned threads) {
+  return static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, (n >> 16) + 1));
+}
+
+// Runs part(t, begin, end) for t = 0 .. threads - 1 concurrently, thread t taking the items [begin, end) =
+// [n t / threads, n (t + 1) / threads).
+template <class Part> void for_each_range(std::size_t n, unsigned threads, const Part &part) {
+  run_on_threads(threads, [&](unsigned t) { part(t, n * t / threads, n * (t + 1) / threads); });
+}
+
 // Items per chunk of chunked_sum.
 inline constexpr std::size_t kSumChunk = std::size_t{1} << 15;
 

@@ -6,6 +6,7 @@
 #include "volume.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -577,6 +578,103 @@ TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
     sum += std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / std::acos(-1.0);
   }
   EXPECT_NEAR(metrics[0].theta_mean_deg, sum / static_cast<double>(later.size()), 1e-9);
+}
+
+// The frame with its particles in the order `order` (particle k of the result is order[k] of f).
+Frame reordered(const Frame &f, const std::vector<std::size_t> &order) {
+  Frame g = f;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    g.id[k] = f.id[order[k]];
+    g.type[k] = f.type[order[k]];
+    g.x[k] = f.x[order[k]];
+    g.y[k] = f.y[order[k]];
+    g.z[k] = f.z[order[k]];
+    g.radius[k] = f.radius[order[k]];
+  }
+  return g;
+}
+
+TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
+  // A lattice compact, shrunk and shaken, in lattice order; then the same frames with the particles in a
+  // random order (as LIGGGHTS numbers inserted particles), and with a later frame in yet another order.
+  const Frame first = lattice_frame(3000, 1.9, 1, 23);
+  const auto c = centroid(first);
+  Frame later = shrunk(first, 0.96, c.data(), 10);
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> noise(0, 0.1);
+  for (std::size_t i = 0; i < later.size(); ++i)
+    later.x[i] += noise(rng), later.y[i] += noise(rng), later.z[i] += noise(rng);
+  std::vector<std::size_t> shuffle(first.size()), other(first.size());
+  std::iota(shuffle.begin(), shuffle.end(), 0);
+  std::iota(other.begin(), other.end(), 0);
+  std::shuffle(shuffle.begin(), shuffle.end(), rng);
+  std::shuffle(other.begin(), other.end(), rng);
+  AnalysisOptions options;
+  options.particle_fields = true;
+  const auto run = [&](const Frame &f0, const Frame &f1, ParticleFields &fields) {
+    Analysis a(f0, options);
+    StepTimes times;
+    a.analyse(f0, &fields, times);
+    return a.analyse(f1, &fields, times);
+  };
+  ParticleFields in_order, shuffled, mixed;
+  const FrameMetrics m = run(first, later, in_order);
+  const FrameMetrics s = run(reordered(first, shuffle), reordered(later, shuffle), shuffled);
+  const FrameMetrics x = run(reordered(first, shuffle), reordered(later, other), mixed);
+  EXPECT_GT(m.variance, 0);
+  EXPECT_GT(m.coordination_mean, 0);
+  for (const FrameMetrics &r : {s, x}) {
+    EXPECT_NEAR(r.variance, m.variance, 1e-13 * m.variance);
+    EXPECT_NEAR(r.theta_mean_deg, m.theta_mean_deg, 1e-11);
+    EXPECT_EQ(r.coordination_mean, m.coordination_mean);
+    EXPECT_NEAR(r.densification, m.densification, 1e-12);
+  }
+  // Fields come in the first frame's order, whatever the order of the later frame.
+  for (const ParticleFields *f : {&shuffled, &mixed})
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      const std::size_t i = shuffle[k];
+      ASSERT_EQ(f->id[k], first.id[i]);
+      EXPECT_EQ(f->x[k], later.x[i]);
+      EXPECT_EQ(f->coordination[k], in_order.coordination[i]);
+      EXPECT_NEAR(f->distance_change[k], in_order.distance_change[i], 1e-12);
+      EXPECT_NEAR(f->theta_deg[k], in_order.theta_deg[i], 1e-9);
+      EXPECT_EQ(f->displacement[3 * k + 1], in_order.displacement[3 * i + 1]);
+    }
+}
+
+TEST(Neighbours, SpatialOrderIsAPermutationThatKeepsCellsTogether) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0, 10);
+  Frame f;
+  f.resize(5000);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    f.x[i] = u(rng), f.y[i] = u(rng), f.z[i] = u(rng);
+  const Points points{f.x.data(), f.y.data(), f.z.data(), f.size()};
+  const auto order = spatial_order(points, 1, 2);
+  std::vector<std::uint32_t> sorted(order.begin(), order.end());
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t k = 0; k < sorted.size(); ++k)
+    ASSERT_EQ(sorted[k], k);
+  // Cells of edge 1 from the lowest point, row-major: their keys never decrease along the order, and
+  // within a cell the indices increase.
+  const double lo[3] = {*std::min_element(f.x.begin(), f.x.end()), *std::min_element(f.y.begin(), f.y.end()),
+                        *std::min_element(f.z.begin(), f.z.end())};
+  const auto key = [&](std::uint32_t i) {
+    return std::array<long, 3>{static_cast<long>(std::floor(f.z[i] - lo[2])),
+                               static_cast<long>(std::floor(f.y[i] - lo[1])),
+                               static_cast<long>(std::floor(f.x[i] - lo[0]))};
+  };
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    ASSERT_LE(key(order[k - 1]), key(order[k])) << k;
+    if (key(order[k - 1]) == key(order[k])) {
+      EXPECT_LT(order[k - 1], order[k]);
+    }
+  }
+  // A far outlier leaves too few points per cell: the order of the indices.
+  f.x.push_back(1e9), f.y.push_back(0), f.z.push_back(0);
+  const auto plain = spatial_order({f.x.data(), f.y.data(), f.z.data(), f.x.size()}, 1, 2);
+  for (std::uint32_t k = 0; k < plain.size(); ++k)
+    ASSERT_EQ(plain[k], k);
 }
 
 } // namespace
