@@ -281,14 +281,15 @@ double Analysis::volume(const Frame &frame, const Points &points, const Gyration
 
 void Analysis::gather(const Frame &frame) {
   const std::size_t nref = reference_.size();
-  gathered_.clear();
   if (frame.id == file_ids_) {
     // The first frame's ids in its order (LIGGGHTS writes them so with dump_modify sort id): the
     // positions are taken into the reference order by its permutation, without looking the ids up.
-    slot_.resize(nref);
-    std::iota(slot_.begin(), slot_.end(), 0u);
-    gathered_.assign(slot_.begin(), slot_.end());
-    reference_order_ = true;
+    if (!reference_order_) {
+      slot_.resize(nref);
+      std::iota(slot_.begin(), slot_.end(), 0u);
+      gathered_.assign(slot_.begin(), slot_.end());
+      reference_order_ = true;
+    }
     if (identity_order_) {
       current_ = {frame.x.data(), frame.y.data(), frame.z.data(), nref};
       radius_ = frame.radius.data();
@@ -311,6 +312,7 @@ void Analysis::gather(const Frame &frame) {
     return;
   }
   reference_order_ = false;
+  gathered_.clear();
   slot_.assign(nref, kAbsent);
   std::vector<std::int64_t> unknown;
   for (std::size_t k = 0; k < frame.size(); ++k) {
