@@ -3,63 +3,76 @@
 # next to plain reading of the same file (cat FILE > /dev/null), for a synthetic 10^6-particle series.
 #
 #   bench/postprocess/run.sh [-b BUILD_DIR] [-n PARTICLES] [-f FRAMES] [-r REPETITIONS] [-w WORK_DIR] [-t THREADS]
+#                            [-o lattice|random|both]
 #
 # Defaults: build, 1000000 particles, 4 frames, 5 repetitions, work dir /tmp/sinter-post-bench, threads:
-# sinter-post's default (all cores). The series (LIGGGHTS-like columns id type x y z ix iy iz vx vy vz fx
-# fy fz radius, 6 significant digits, ~130 MB per frame; each frame shrunk by 1 % and jittered) is written
-# once by sinter-post-gen and kept. Reports medians over the repetitions of sinter-post --timing: the first
-# frame (which also finds the reference pairs and the first contact candidates) and the mean of the later
-# frames, and the load average before and after. The file stays in the page cache, so `cat` measures
-# memory bandwidth, not the disk.
+# sinter-post's default (all cores), both orders. The series (LIGGGHTS-like columns id type x y z ix iy iz
+# vx vy vz fx fy fz radius, 6 significant digits, ~130 MB per frame; each frame shrunk by 1 % and
+# jittered) is written once by sinter-post-gen and kept, with the particles in lattice order (near ones
+# near in the file) or in a random order (as LIGGGHTS numbers particles inserted at random places, and
+# writes them with dump_modify sort id). Reports, per order, medians over the repetitions of sinter-post
+# --timing: the first frame (which also sets up the reference and finds its pairs) and the mean of the
+# later frames, the load average before and after, and the ratios of the goals, also over the whole
+# series. The file stays in the page cache, so `cat` measures memory bandwidth, not the disk.
 set -euo pipefail
 
-build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=()
-while getopts "b:n:f:r:w:t:" opt; do
+build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=() orders=(lattice random)
+while getopts "b:n:f:r:w:t:o:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) particles=$OPTARG ;; f) frames=$OPTARG ;; r) reps=$OPTARG ;; w) work=$OPTARG ;;
     t) threads=(--threads "$OPTARG") ;;
-    *) sed -n '2,13s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    o) [[ $OPTARG == both ]] && orders=(lattice random) || orders=("$OPTARG") ;;
+    *) sed -n '2,16s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
   esac
 done
 post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
 [[ -x $post && -x $gen ]] || { echo "run.sh: build first: cmake --build $build -j2 (need $post, $gen)" >&2; exit 1; }
 mkdir -p "$work"
-dump=$work/series_${particles}_${frames}.dump
-[[ -s $dump ]] || { echo "generating $dump ..."; "$gen" "$particles" "$frames" "$dump"; }
-per_frame_mb=$(awk -v b="$(stat -c %s "$dump")" -v f="$frames" 'BEGIN {print b / f / 1e6}')
-
 median() { tr ' ' '\n' | grep . | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 steps=("read+parse" "reference pairs" "map ids" "volume" "variance" "theta" "coordination"
        "analysis (sum of steps)")
-declare -A first later
-cat_samples=""
-cat "$dump" > /dev/null # into the page cache
-load_start=$(cut -d' ' -f1-3 /proc/loadavg)
-for ((r = 0; r < reps; ++r)); do
-  t0=$(date +%s.%N); cat "$dump" > /dev/null; t1=$(date +%s.%N)
-  cat_samples+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
-  "$post" "$dump" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt"
-  for step in "${steps[@]}"; do
-    read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt")
-    first[$step]+="$a " later[$step]+="$b "
-  done
-done
 
-cat_time=$(median <<< "$cat_samples")
-printf 'sinter-post benchmark: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s -> %s\n' \
-  "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$load_start" "$(cut -d' ' -f1-3 /proc/loadavg)"
-printf '  %-26s %12s %14s %10s\n' "seconds per frame" "first frame" "later frames" "MB/s"
-printf '  %-26s %12s %14.4f %10.0f\n' "cat FILE > /dev/null" "" "$cat_time" \
-  "$(awk -v m="$per_frame_mb" -v t="$cat_time" 'BEGIN {print m / t}')"
-for step in "${steps[@]}"; do
-  f=$(median <<< "${first[$step]}") l=$(median <<< "${later[$step]}")
-  mbs=""
-  [[ $step == read+parse ]] && mbs=$(awk -v m="$per_frame_mb" -v t="$l" 'BEGIN {printf "%.0f", m / t}') parse=$l parse1=$f
-  [[ $step == "reference pairs" ]] && reference1=$f
-  [[ $step == analysis* ]] && analysis=$l analysis1=$f
-  printf '  %-26s %12.4f %14.4f %10s\n' "$step" "$f" "$l" "$mbs"
+measure() { # ORDER
+  local order=$1 dump=$work/series_${particles}_${frames}_$1.dump
+  [[ -s $dump ]] || { echo "generating $dump ..."; "$gen" "$particles" "$frames" "$dump" 0.99 "$order"; }
+  local per_frame_mb cat_samples="" load_start r step a b
+  per_frame_mb=$(awk -v b="$(stat -c %s "$dump")" -v f="$frames" 'BEGIN {print b / f / 1e6}')
+  declare -A first later
+  cat "$dump" > /dev/null # into the page cache
+  load_start=$(cut -d' ' -f1-3 /proc/loadavg)
+  for ((r = 0; r < reps; ++r)); do
+    t0=$(date +%s.%N); cat "$dump" > /dev/null; t1=$(date +%s.%N)
+    cat_samples+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
+    "$post" "$dump" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt"
+    for step in "${steps[@]}"; do
+      read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt")
+      first[$step]+="$a " later[$step]+="$b "
+    done
+  done
+
+  local cat_time f l mbs parse parse1 reference1 analysis analysis1
+  cat_time=$(median <<< "$cat_samples")
+  printf 'sinter-post benchmark, %s order: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s -> %s\n' \
+    "$order" "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$load_start" "$(cut -d' ' -f1-3 /proc/loadavg)"
+  printf '  %-26s %12s %14s %10s\n' "seconds per frame" "first frame" "later frames" "MB/s"
+  printf '  %-26s %12s %14.4f %10.0f\n' "cat FILE > /dev/null" "" "$cat_time" \
+    "$(awk -v m="$per_frame_mb" -v t="$cat_time" 'BEGIN {print m / t}')"
+  for step in "${steps[@]}"; do
+    f=$(median <<< "${first[$step]}") l=$(median <<< "${later[$step]}")
+    mbs=""
+    [[ $step == read+parse ]] && mbs=$(awk -v m="$per_frame_mb" -v t="$l" 'BEGIN {printf "%.0f", m / t}') parse=$l parse1=$f
+    [[ $step == "reference pairs" ]] && reference1=$f
+    [[ $step == analysis* ]] && analysis=$l analysis1=$f
+    printf '  %-26s %12.4f %14.4f %10s\n' "$step" "$f" "$l" "$mbs"
+  done
+  awk -v c="$cat_time" -v p="$parse" -v a="$analysis" -v p1="$parse1" -v r1="$reference1" -v a1="$analysis1" -v n="$frames" 'BEGIN {
+    printf "  later frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", c / p
+    printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p
+    printf "  first frame: (reference pairs + analysis) / parse time = %.3f (goal <= 1)\n", (r1 + a1) / p1
+    printf "  whole series of %d frames: analysis / parse = %.3f\n", n, (r1 + a1 + (n - 1) * a) / (p1 + (n - 1) * p) }'
+}
+
+for order in "${orders[@]}"; do
+  [[ $order == lattice || $order == random ]] || { echo "run.sh: -o takes lattice, random or both, not '$order'" >&2; exit 2; }
+  measure "$order"
 done
-awk -v c="$cat_time" -v p="$parse" -v a="$analysis" -v p1="$parse1" -v r1="$reference1" -v a1="$analysis1" 'BEGIN {
-  printf "  later frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", c / p
-  printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p
-  printf "  first frame: (reference pairs + analysis) / parse time = %.3f (goal <= 1)\n", (r1 + a1) / p1 }'

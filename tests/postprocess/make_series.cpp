@@ -1,24 +1,42 @@
 // Writes a synthetic sintering-like series as LIGGGHTS dump text (for the benchmark and manual tests):
-//   sinter-post-gen N FRAMES FILE [SHRINK]
+//   sinter-post-gen N FRAMES FILE [SHRINK [ORDER]]
 // N particles of radius 1e-5 on a jittered simple-cubic lattice of spacing 1.96 radii (overlapping
-// neighbours), each frame shrunk about the origin by SHRINK (default 0.99) and jittered again.
+// neighbours), each frame shrunk about the origin by SHRINK (default 0.99) and jittered again. ORDER is
+// the order of the particles (and ids) in the file: `lattice` (default; x fastest) or `random` (one
+// random permutation for all frames, as LIGGGHTS numbers and sorts particles inserted at random places).
 #include "synthetic.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <numeric>
 #include <random>
 #include <string>
 
 int main(int argc, char **argv) {
-  if (argc < 4 || argc > 5) {
-    std::fprintf(stderr, "usage: %s N FRAMES FILE [SHRINK]\n", argv[0]);
+  const std::string order = argc == 6 ? argv[5] : "lattice";
+  if (argc < 4 || argc > 6 || (order != "lattice" && order != "random")) {
+    std::fprintf(stderr, "usage: %s N FRAMES FILE [SHRINK [lattice|random]]\n", argv[0]);
     return 2;
   }
   const auto n = std::stoul(argv[1]);
   const int frames = std::stoi(argv[2]);
-  const double shrink = argc == 5 ? std::stod(argv[4]) : 0.99;
+  const double shrink = argc >= 5 ? std::stod(argv[4]) : 0.99;
   const double radius = 1e-5, origin[3] = {0, 0, 0};
-  const sinter::Frame first = sinter::test::lattice_frame(n, 1.96 * radius, radius, 1);
+  sinter::Frame first = sinter::test::lattice_frame(n, 1.96 * radius, radius, 1);
+  if (order == "random") {
+    std::vector<std::size_t> permutation(n);
+    std::iota(permutation.begin(), permutation.end(), 0);
+    std::shuffle(permutation.begin(), permutation.end(), std::mt19937_64(3));
+    const sinter::Frame lattice = first;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = permutation[k];
+      first.id[k] = lattice.id[i];
+      first.x[k] = lattice.x[i];
+      first.y[k] = lattice.y[i];
+      first.z[k] = lattice.z[i];
+    }
+  }
   std::ofstream out(argv[3], std::ios::binary);
   std::mt19937_64 rng(2);
   std::normal_distribution<double> noise(0, 0.02 * radius);
