@@ -68,11 +68,9 @@ inline const char *scan_digits(const char *p, const char *limit, std::uint64_t &
 // (Clinger 1990). The rest go through std::from_chars. Inline: it runs once per number.
 [[gnu::always_inline]] inline const char *scan_double(const char *p, const char *limit, double &value) {
   using detail::is_digit;
-  bool negative = false;
-  if (*p == '-' || *p == '+') {
-    negative = *p == '-';
-    ++p;
-  }
+  // Without a branch: the signs of the coordinates of a dump in random order follow no pattern.
+  const bool negative = *p == '-';
+  p += negative | (*p == '+');
   const char *const mantissa_begin = p;
   std::uint64_t mantissa = 0;
   bool exact = true; // false once a nonzero digit could not be kept in `mantissa`
