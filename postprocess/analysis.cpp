@@ -55,9 +55,10 @@ private:
   std::chrono::steady_clock::time_point start_;
 };
 
-const Box *periodic_box(const Frame &frame) {
-  return frame.box && frame.box->any_periodic() ? &*frame.box : nullptr;
+const Box *periodic_box(const std::optional<Box> &box) {
+  return box && box->any_periodic() ? &*box : nullptr;
 }
+const Box *periodic_box(const Frame &frame) { return periodic_box(frame.box); }
 
 std::string where(const Frame &frame) { return frame.source + ": step " + std::to_string(frame.step); }
 
@@ -76,7 +77,7 @@ std::string list_ids(const std::vector<std::int64_t> &ids) {
 // H = sum (x - c)(x0 - c0)^T (a uniform shrink leaves it the identity). undo() maps a current position back.
 class RigidMotion {
 public:
-  RigidMotion(const Points &points, const Frame &ref, const std::vector<std::uint32_t> &gathered) {
+  RigidMotion(const Points &points, const Points &ref, const std::vector<std::uint32_t> &gathered) {
     const std::size_t n = gathered.size();
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t r = gathered[k];
@@ -171,20 +172,19 @@ inline void separation(const Box *box, const double *x, const double *y, const d
 
 } // namespace
 
-std::optional<std::int64_t> IdIndex::assign(const std::vector<std::int64_t> &ids) {
+std::optional<std::int64_t> IdIndex::assign(const std::int64_t *ids, std::size_t n) {
   table_.clear();
   map_.clear();
-  const auto [lowest, highest] = std::minmax_element(ids.begin(), ids.end());
-  const bool dense =
-      !ids.empty() && static_cast<std::uint64_t>(*highest) - static_cast<std::uint64_t>(*lowest) <
-                          2 * static_cast<std::uint64_t>(ids.size());
+  const auto [lowest, highest] = std::minmax_element(ids, ids + n);
+  const bool dense = n > 0 && static_cast<std::uint64_t>(*highest) - static_cast<std::uint64_t>(*lowest) <
+                                  2 * static_cast<std::uint64_t>(n);
   if (dense) {
     lowest_ = *lowest;
     table_.assign(static_cast<std::size_t>(*highest - *lowest) + 1, kAbsent);
   } else {
-    map_.reserve(ids.size());
+    map_.reserve(n);
   }
-  for (std::size_t k = 0; k < ids.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     const auto position = static_cast<std::uint32_t>(k);
     const bool fresh =
         dense ? std::exchange(table_[static_cast<std::size_t>(ids[k] - lowest_)], position) == kAbsent
@@ -221,34 +221,34 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
     identity_order_ = order_[r] == r;
-  file_ids_ = first.id;
-  Frame &ref = reference_;
-  ref.source = first.source;
-  ref.step = first.step;
+  Reference &ref = reference_;
   ref.box = first.box;
-  ref.unwrapped = first.unwrapped;
-  ref.resize(n);
+  // Left uninitialised by resize: the threads that fill them touch their pages first.
+  file_ids_.resize(n);
+  ref.id.resize(n);
+  for (UninitialisedVector<double> *coordinate : {&ref.x, &ref.y, &ref.z})
+    coordinate->resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
   for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
       const std::uint32_t k = order_[r];
+      file_ids_[r] = first.id[r];
       ref.id[r] = first.id[k];
       ref.x[r] = first.x[k];
       ref.y[r] = first.y[k];
       ref.z[r] = first.z[k];
-      ref.radius[r] = first.radius[k];
       if (!first.type.empty())
         ref.type[r] = first.type[k];
     }
   });
-  if (const auto duplicate = index_of_id_.assign(ref.id))
+  if (const auto duplicate = index_of_id_.assign(ref.id.data(), n))
     throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
-  const Points points{ref.x.data(), ref.y.data(), ref.z.data(), n};
+  const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
   std::copy(gyration0_.centre, gyration0_.centre + 3, centre_);
-  const Box *box = periodic_box(ref);
-  neighbours_ = search(ref, points, box, cutoff, options.threads);
-  volume0_ = volume(ref, points, gyration0_);
+  const Box *box = periodic_box(ref.box);
+  neighbours_ = search(first, points, box, cutoff, options.threads);
+  volume0_ = volume(first, points, gyration0_);
   // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:
   // the mean over the neighbours of up to kSample particles spread over the first frame.
   constexpr std::size_t kSample = 1024;
@@ -281,7 +281,7 @@ double Analysis::volume(const Frame &frame, const Points &points, const Gyration
 
 void Analysis::gather(const Frame &frame) {
   const std::size_t nref = reference_.size();
-  if (frame.id == file_ids_) {
+  if (std::equal(frame.id.begin(), frame.id.end(), file_ids_.begin(), file_ids_.end())) {
     // The first frame's ids in its order (LIGGGHTS writes them so with dump_modify sort id): the
     // positions are taken into the reference order by its permutation, without looking the ids up.
     if (!reference_order_) {
@@ -396,11 +396,11 @@ bool still_holds_contacts(const Points &then, const Gyration &gyration_then, dou
 
 bool Analysis::reference_holds_contacts(const Points &points, const Box *box, const Gyration &now,
                                         double contact_range) const {
-  const Frame &ref = reference_;
+  const Reference &ref = reference_;
   const double cutoff = options_.cutoff_factor * mean_radius_;
   if (gathered_.size() != ref.size()) // some reference particles are missing: the bound needs them all
     return false;
-  const Points then{ref.x.data(), ref.y.data(), ref.z.data(), ref.size()};
+  const Points then = ref.points();
   if (box == nullptr)
     return still_holds_contacts(then, gyration0_, cutoff, points, now, contact_range, options_.threads);
   // In a periodic box only at the reference positions themselves (the first frame).
@@ -440,7 +440,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
   m.n = n;
   const Points &points = current_;
   const Box *box = periodic_box(frame);
-  const Frame &ref = reference_;
+  const Reference &ref = reference_;
   if (fields != nullptr) {
     fields->distance_change.assign(n, 0);
     fields->coordination.assign(n, 0);
@@ -515,7 +515,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     };
     // The mean change of the distances to the initial neighbours of each particle, in a pass of its own.
     const auto distance_changes = [&](const auto &slot) {
-      const Box *ref_box = periodic_box(ref);
+      const Box *ref_box = periodic_box(ref.box);
       std::vector<int> pair_count(n, 0);
       for (std::uint32_t r = 0; r < lists.particles(); ++r)
         for (std::uint32_t k = lists.first[r]; k < lists.first[r + 1]; ++k) {
@@ -563,7 +563,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
       fields->theta_deg.assign(n, kNaN);
     }
     const std::optional<RigidMotion> rigid =
-        options_.remove_rotation ? std::optional<RigidMotion>(RigidMotion(points, ref, gathered_))
+        options_.remove_rotation ? std::optional<RigidMotion>(RigidMotion(points, ref.points(), gathered_))
                                  : std::nullopt;
     const Moments angles = chunked_sum<Moments>(n, options_.threads, [&](std::size_t begin, std::size_t end) {
       Moments part;

@@ -63,8 +63,8 @@ class IdIndex {
 public:
   static constexpr std::uint32_t kAbsent = UINT32_MAX;
 
-  // Indexes ids[k] -> k; returns an id that occurs twice, if any.
-  std::optional<std::int64_t> assign(const std::vector<std::int64_t> &ids);
+  // Indexes ids[k] -> k for k < n; returns an id that occurs twice, if any.
+  std::optional<std::int64_t> assign(const std::int64_t *ids, std::size_t n);
   std::uint32_t find(std::int64_t id) const;
 
 private:
@@ -113,11 +113,21 @@ private:
   double volume(const Frame &frame, const Points &points, const Gyration &now) const;
 
   AnalysisOptions options_;
-  Frame reference_;                          // the first frame in the order order_
-  UninitialisedVector<std::uint32_t> order_; // first-frame index of each reference particle
-  bool identity_order_ = false;              // order_[r] == r
-  std::vector<std::int64_t> file_ids_;       // the first frame's ids in its own order
-  IdIndex index_of_id_;                      // id -> reference index
+  // The first frame's particles in the order order_.
+  struct Reference {
+    UninitialisedVector<std::int64_t> id;
+    UninitialisedVector<double> x, y, z;
+    UninitialisedVector<int> type; // empty without a type column
+    std::optional<Box> box;
+    std::size_t size() const { return id.size(); }
+    Points points() const { return {x.data(), y.data(), z.data(), size()}; }
+  };
+
+  Reference reference_;
+  UninitialisedVector<std::uint32_t> order_;   // first-frame index of each reference particle
+  bool identity_order_ = false;                // order_[r] == r
+  UninitialisedVector<std::int64_t> file_ids_; // the first frame's ids in its own order
+  IdIndex index_of_id_;                        // id -> reference index
   double mean_radius_ = 0;
   double centre_[3] = {0, 0, 0};
   Gyration gyration0_;        // of the first frame
