@@ -346,7 +346,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Fra
 
 TEST(Neighbours, GridAndKdTreeFindExactlyTheBruteForcePairs) {
   // Uniform, clustered (many pairs at distances near the cutoff: a lattice of the cutoff's spacing) and
-  // flat sets; each again with a far outlier appended, which makes the grid too sparse and find_pairs
+  // flat sets; each again with a far outlier appended, which makes the grid too sparse and find_neighbours
   // takes the kd-tree.
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(-1, 1);
