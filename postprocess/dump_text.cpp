@@ -1,6 +1,7 @@
 #include "dump_text.h"
 
 #include "byte_words.h"
+#include "cpu.h"
 #include "parse_number.h"
 #include "token_index.h"
 
@@ -13,6 +14,10 @@
 #include <future>
 #include <string>
 #include <thread>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace sinter {
 
@@ -382,7 +387,7 @@ private:
 };
 
 // The number of '\n' in [first, last): whole blocks in a loop the compiler vectorises, then the tail.
-std::size_t count_lines(const char *first, const char *last) {
+std::size_t count_lines_portable(const char *first, const char *last) {
   constexpr std::ptrdiff_t kBlock = 128; // its count fits the 8-bit counter
   std::size_t lines = 0;
   for (; last - first >= kBlock; first += kBlock) {
@@ -394,6 +399,32 @@ std::size_t count_lines(const char *first, const char *last) {
   for (; first != last; ++first)
     lines += *first == '\n';
   return lines;
+}
+
+#if defined(__x86_64__)
+// count_lines_portable 64 bytes at a time, with the prefetch of the token index.
+[[gnu::target("avx2,popcnt")]] std::size_t count_lines_avx2(const char *first, const char *last) {
+  const __m256i newline = _mm256_set1_epi8('\n');
+  std::size_t lines = 0;
+  for (; last - first >= 64; first += 64) {
+    __builtin_prefetch(first + 2048);
+    const __m256i low = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(first)),
+                  high = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(first + 32));
+    lines += static_cast<std::size_t>(
+        __builtin_popcount(static_cast<unsigned>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(low, newline)))) +
+        __builtin_popcount(static_cast<unsigned>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(high, newline)))));
+  }
+  return lines + count_lines_portable(first, last);
+}
+#endif
+
+// The number of '\n' in [first, last): count_lines_avx2 where avx2_enabled().
+std::size_t count_lines(const char *first, const char *last) {
+#if defined(__x86_64__)
+  if (avx2_enabled())
+    return count_lines_avx2(first, last);
+#endif
+  return count_lines_portable(first, last);
 }
 
 // Reads the n atom lines, block by block as the line reader holds them (a mapped file: all at once).
@@ -486,8 +517,9 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     }
     // Parts that take about equally long, estimated from the length of the first line; the last one
     // takes the rest of the text. Thread k > 0 first counts the lines of part k - 1, which takes about
-    // kCountCost of the time of parsing them (measured: 10^6 atoms, 2 threads), so its part is smaller.
-    constexpr double kCountCost = 0.3;
+    // kCountCost of the time of parsing them, so its part is smaller (measured with the AVX2 count, 10^6
+    // atoms, 2 threads: best at 0.15 of 0.1-0.3 for the benchmark series in lattice and in random order).
+    constexpr double kCountCost = 0.15;
     const char *const first = text.data(), *const last = first + text.size();
     const auto line_length = static_cast<std::size_t>(std::find(first, last, '\n') - first) + 1;
     const std::size_t estimate = std::min(text.size(), rows * line_length);
