@@ -225,18 +225,21 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   ref.box = first.box;
   // Left uninitialised by resize: the threads that fill them touch their pages first.
   file_ids_.resize(n);
+  file_radius_.resize(n);
   ref.id.resize(n);
-  for (UninitialisedVector<double> *coordinate : {&ref.x, &ref.y, &ref.z})
-    coordinate->resize(n);
+  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z, &ref.radius})
+    values->resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
   for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
       const std::uint32_t k = order_[r];
       file_ids_[r] = first.id[r];
+      file_radius_[r] = first.radius[r];
       ref.id[r] = first.id[k];
       ref.x[r] = first.x[k];
       ref.y[r] = first.y[k];
       ref.z[r] = first.z[k];
+      ref.radius[r] = first.radius[k];
       if (!first.type.empty())
         ref.type[r] = first.type[k];
     }
@@ -295,8 +298,11 @@ void Analysis::gather(const Frame &frame) {
       radius_ = frame.radius.data();
       return;
     }
-    for (UninitialisedVector<double> *values : {&gx_, &gy_, &gz_, &gr_})
+    // Radii that did not change (the usual case) are the reference's: one random read less per particle.
+    const bool same_radii = std::equal(frame.radius.begin(), frame.radius.end(), file_radius_.begin());
+    for (UninitialisedVector<double> *values : {&gx_, &gy_, &gz_})
       values->resize(nref);
+    gr_.resize(same_radii ? 0 : nref);
     for_each_range(nref, useful_threads(nref, options_.threads),
                    [&](unsigned, std::size_t begin, std::size_t end) {
                      for (std::size_t r = begin; r < end; ++r) {
@@ -304,11 +310,12 @@ void Analysis::gather(const Frame &frame) {
                        gx_[r] = frame.x[k];
                        gy_[r] = frame.y[k];
                        gz_[r] = frame.z[k];
-                       gr_[r] = frame.radius[k];
+                       if (!same_radii)
+                         gr_[r] = frame.radius[k];
                      }
                    });
     current_ = {gx_.data(), gy_.data(), gz_.data(), nref};
-    radius_ = gr_.data();
+    radius_ = same_radii ? reference_.radius.data() : gr_.data();
     return;
   }
   reference_order_ = false;

@@ -116,7 +116,7 @@ private:
   // The first frame's particles in the order order_.
   struct Reference {
     UninitialisedVector<std::int64_t> id;
-    UninitialisedVector<double> x, y, z;
+    UninitialisedVector<double> x, y, z, radius;
     UninitialisedVector<int> type; // empty without a type column
     std::optional<Box> box;
     std::size_t size() const { return id.size(); }
@@ -127,6 +127,7 @@ private:
   UninitialisedVector<std::uint32_t> order_;   // first-frame index of each reference particle
   bool identity_order_ = false;                // order_[r] == r
   UninitialisedVector<std::int64_t> file_ids_; // the first frame's ids in its own order
+  UninitialisedVector<double> file_radius_;    // and its radii
   IdIndex index_of_id_;                        // id -> reference index
   double mean_radius_ = 0;
   double centre_[3] = {0, 0, 0};

@@ -629,6 +629,20 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
     EXPECT_EQ(r.coordination_mean, m.coordination_mean);
     EXPECT_NEAR(r.densification, m.densification, 1e-12);
   }
+  // Radii that change (here grow, so that more spheres touch) are read from the frame.
+  Frame grown = later;
+  for (double &r : grown.radius)
+    r *= 1.05;
+  ParticleFields grown_in_order, grown_shuffled;
+  const FrameMetrics g = run(first, grown, grown_in_order);
+  const FrameMetrics gs = run(reordered(first, shuffle), reordered(grown, shuffle), grown_shuffled);
+  EXPECT_GT(g.coordination_mean, m.coordination_mean);
+  EXPECT_EQ(g.coordination_mean, brute_force_coordination(grown));
+  EXPECT_EQ(gs.coordination_mean, g.coordination_mean);
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    ASSERT_EQ(grown_shuffled.radius[k], grown.radius[shuffle[k]]);
+    EXPECT_EQ(grown_shuffled.coordination[k], grown_in_order.coordination[shuffle[k]]);
+  }
   // Fields come in the first frame's order, whatever the order of the later frame.
   for (const ParticleFields *f : {&shuffled, &mixed})
     for (std::size_t k = 0; k < first.size(); ++k) {
