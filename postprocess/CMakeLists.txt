@@ -33,6 +33,12 @@ set_source_files_properties(dump_text.cpp PROPERTIES COMPILE_OPTIONS "-falign-fu
 set_source_files_properties(analysis.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB nanoflann::nanoflann
                                                Threads::Threads)
+# glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the angles theta, 4 at a time.
+find_library(SINTER_LIBMVEC mvec)
+if(SINTER_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_definitions(sinter_post_core PRIVATE SINTER_LIBMVEC)
+  target_link_libraries(sinter_post_core PRIVATE ${SINTER_LIBMVEC})
+endif()
 
 add_executable(sinter-post main.cpp)
 target_compile_options(sinter-post PRIVATE ${SINTER_WARNINGS})

@@ -19,12 +19,14 @@ target_compile_definitions(sinter-post-tests PRIVATE SINTER_TEST_DATA="${CMAKE_C
 target_compile_options(sinter-post-tests PRIVATE ${SINTER_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(sinter-post-tests PROPERTIES LABELS postprocess DISCOVERY_TIMEOUT 60)
-# The pair search and the text reader again with their portable kernels (the tests above use AVX2 where
-# the processor has it).
+# The pair search, the text reader and the measures (theta: atan2) again with their portable kernels (the
+# tests above use AVX2 where the processor has it).
 add_test(NAME postprocess.neighbours_scalar_kernel COMMAND sinter-post-tests --gtest_filter=Neighbours.*:Periodic.*)
 add_test(NAME postprocess.reader_scalar_kernel COMMAND sinter-post-tests --gtest_filter=TextReader.*:TokenIndex.*)
+add_test(NAME postprocess.analysis_scalar_kernel
+         COMMAND sinter-post-tests --gtest_filter=Analysis.*:SingleMovedParticle.*:RemoveRotation.*)
 set_tests_properties(postprocess.neighbours_scalar_kernel postprocess.reader_scalar_kernel
-                     PROPERTIES LABELS postprocess ENVIRONMENT SINTER_POST_SCALAR=1)
+                     postprocess.analysis_scalar_kernel PROPERTIES LABELS postprocess ENVIRONMENT SINTER_POST_SCALAR=1)
 
 add_executable(sinter-post-replay replay_corpus.cpp)
 target_link_libraries(sinter-post-replay PRIVATE sinter_post_fuzz_entry)
