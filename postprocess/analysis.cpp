@@ -167,7 +167,7 @@ double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[
 
 #if defined(SINTER_LIBMVEC)
 // glibc's atan2 of 4 doubles for AVX2 (libmvec, the x86-64 vector function ABI; within 4 ulp of atan2).
-extern "C" __m256d _ZGVdN4vv_atan2(__m256d y, __m256d x);
+extern "C" [[gnu::target("avx2")]] __m256d _ZGVdN4vv_atan2(__m256d y, __m256d x);
 
 [[gnu::target("avx2")]] void atan2_in_place_avx2(double *y, const double *x, std::size_t n) {
   std::size_t k = 0;
