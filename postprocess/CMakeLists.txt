@@ -33,11 +33,21 @@ set_source_files_properties(dump_text.cpp PROPERTIES COMPILE_OPTIONS "-falign-fu
 set_source_files_properties(analysis.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB nanoflann::nanoflann
                                                Threads::Threads)
-# glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the angles theta, 4 at a time.
-find_library(SINTER_LIBMVEC mvec)
-if(SINTER_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+# glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the angles theta, 4 at a time:
+# its AVX2 atan2 came with glibc 2.35, so the check links a call of it, not just the library.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES mvec)
+check_cxx_source_compiles("
+#include <immintrin.h>
+extern \"C\" [[gnu::target(\"avx2\")]] __m256d _ZGVdN4vv_atan2(__m256d, __m256d);
+[[gnu::target(\"avx2\")]] double first(double y, double x) {
+  return _mm256_cvtsd_f64(_ZGVdN4vv_atan2(_mm256_set1_pd(y), _mm256_set1_pd(x)));
+}
+int main(int argc, char **) { return first(argc, 1) > 0 ? 0 : 1; }" SINTER_LIBMVEC_ATAN2)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(SINTER_LIBMVEC_ATAN2)
   target_compile_definitions(sinter_post_core PRIVATE SINTER_LIBMVEC)
-  target_link_libraries(sinter_post_core PRIVATE ${SINTER_LIBMVEC})
+  target_link_libraries(sinter_post_core PRIVATE mvec)
 endif()
 
 add_executable(sinter-post main.cpp)

@@ -153,14 +153,18 @@ private:
   double rotation_[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 };
 
-// find_neighbours, with the frame named in its errors.
-NeighbourLists search(const Frame &frame, const Points &points, const Box *box, double cutoff,
-                      unsigned threads) {
+// The result of step(), with the frame named in its errors.
+template <class Step> auto in_frame(const Frame &frame, const Step &step) {
   try {
-    return find_neighbours(points, box, cutoff, threads);
+    return step();
   } catch (const InputError &e) {
     throw InputError(where(frame) + ": " + e.what());
   }
+}
+
+NeighbourLists search(const Frame &frame, const Points &points, const Box *box, double cutoff,
+                      unsigned threads) {
+  return in_frame(frame, [&] { return find_neighbours(points, box, cutoff, threads); });
 }
 
 double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
@@ -178,12 +182,14 @@ extern "C" [[gnu::target("avx2")]] __m256d _ZGVdN4vv_atan2(__m256d y, __m256d x)
 }
 #endif
 
-// y[k] = atan2(y[k], x[k]) for k < n: 4 at a time with libmvec where AVX2 is enabled (8 times faster
-// than atan2 one by one on this machine).
-void atan2_in_place(double *y, const double *x, std::size_t n) {
+// y[k] = atan2(y[k], x[k]) for k < n: 4 at a time with libmvec when `vector` (8 times faster than atan2
+// one by one on this machine).
+void atan2_in_place(double *y, const double *x, std::size_t n, bool vector) {
 #if defined(SINTER_LIBMVEC)
-  if (avx2_enabled())
+  if (vector)
     return atan2_in_place_avx2(y, x, n);
+#else
+  (void)vector;
 #endif
   for (std::size_t k = 0; k < n; ++k)
     y[k] = std::atan2(y[k], x[k]);
@@ -246,7 +252,9 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   // neighbours of a particle lie near it in memory: the passes over the pairs then read positions from
   // the cache whatever the order of the dump (LIGGGHTS numbers particles as they were inserted, at
   // random places).
-  order_ = spatial_order({first.x.data(), first.y.data(), first.z.data(), n}, cutoff, options.threads);
+  order_ = in_frame(first, [&] {
+    return spatial_order({first.x.data(), first.y.data(), first.z.data(), n}, cutoff, options.threads);
+  });
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
     identity_order_ = order_[r] == r;
@@ -277,7 +285,6 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
     throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
-  std::copy(gyration0_.centre, gyration0_.centre + 3, centre_);
   const Box *box = periodic_box(ref.box);
   neighbours_ = search(first, points, box, cutoff, options.threads);
   volume0_ = volume(first, points, gyration0_);
@@ -491,8 +498,8 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     m.densification = v > 0 && volume0_ > 0 ? volume0_ / v - 1 : kNaN;
   }
 
-  // Overlapping neighbours r_ij < R_i + R_j: counted in the variance pass over the reference neighbours
-  // while these hold every overlap (and no per-particle fields are written), else over contact candidates.
+  // Overlapping neighbours r_ij < R_i + R_j: while the reference neighbours hold every overlap, counted
+  // over them, in the variance pass when no per-particle fields are written; else over contact candidates.
   const NeighbourLists *contact_lists = nullptr; // gathered indices
   bool contacts_with_variance = false;
   {
@@ -522,9 +529,10 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
       }
     };
     // Over the neighbour lists of reference particles, with the gathered index of a reference index from
-    // `slot` (no lookup when the ids are those of the reference). `periodic` and `count` are constants, so
-    // that the loop of a free compact calls no function (Box::minimum_image) and its sums stay in registers.
-    const auto distances = [&](const auto &slot, auto periodic, auto count) {
+    // `slot` (no lookup when the frame is in the reference order). `periodic` and `count` (the contacts
+    // too) are constants, so that the loop of a free compact calls no function (Box::minimum_image) and
+    // its sums stay in registers.
+    const auto pair_sums = [&](const auto &slot, auto periodic, auto count) {
       const Box *pair_box = periodic ? box : nullptr;
       return chunked_sum<PairSums>(lists.particles(), options_.threads,
                                    [&](std::size_t begin, std::size_t end) {
@@ -571,11 +579,12 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
         fields->distance_change[k] = pair_count[k] > 0 ? fields->distance_change[k] / pair_count[k] : kNaN;
     };
     const auto measure = [&](const auto &slot) {
-      const PairSums sums = box != nullptr           ? contacts_with_variance
-                                                           ? distances(slot, std::true_type{}, std::true_type{})
-                                                           : distances(slot, std::true_type{}, std::false_type{})
-                                      : contacts_with_variance ? distances(slot, std::false_type{}, std::true_type{})
-                                                     : distances(slot, std::false_type{}, std::false_type{});
+      const auto with_contacts = [&](auto periodic) {
+        return contacts_with_variance ? pair_sums(slot, periodic, std::true_type{})
+                                      : pair_sums(slot, periodic, std::false_type{});
+      };
+      const PairSums sums =
+          box != nullptr ? with_contacts(std::true_type{}) : with_contacts(std::false_type{});
       const Moments &d = sums.distances;
       const double c = static_cast<double>(d.count);
       m.variance = d.count > 0 ? std::max(0.0, (d.squares - d.sum * d.sum / c) / c) : kNaN;
@@ -601,6 +610,8 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
     const std::optional<RigidMotion> rigid =
         options_.remove_rotation ? std::optional<RigidMotion>(RigidMotion(points, ref.points(), gathered_))
                                  : std::nullopt;
+    const bool vector_atan2 = avx2_enabled();
+    const double *centre = gyration0_.centre;
     const Moments angles = chunked_sum<Moments>(n, options_.threads, [&](std::size_t begin, std::size_t end) {
       // theta = atan2(|d x v|, d . v), the arguments of a batch of counted particles gathered first, so
       // that atan2 runs on the whole batch (4 at a time, where it can).
@@ -618,7 +629,7 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
           double d[3] = {x[0] - ref.x[r], x[1] - ref.y[r], x[2] - ref.z[r]};
           if (wrapped != nullptr)
             wrapped->minimum_image(d[0], d[1], d[2]);
-          const double v[3] = {centre_[0] - ref.x[r], centre_[1] - ref.y[r], centre_[2] - ref.z[r]};
+          const double v[3] = {centre[0] - ref.x[r], centre[1] - ref.y[r], centre[2] - ref.z[r]};
           if (fields != nullptr)
             std::copy(d, d + 3, &fields->displacement[3 * k]);
           if (!(norm(d) > negligible && norm(v) > negligible))
@@ -629,12 +640,12 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
           cosine[count] = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
           counted[count++] = static_cast<std::uint32_t>(k);
         }
-        atan2_in_place(sine, cosine, count);
-        for (std::size_t m = 0; m < count; ++m) {
-          const double theta = sine[m] * kDegree;
+        atan2_in_place(sine, cosine, count, vector_atan2);
+        for (std::size_t c = 0; c < count; ++c) {
+          const double theta = sine[c] * kDegree;
           part.add(theta);
           if (fields != nullptr)
-            fields->theta_deg[counted[m]] = theta;
+            fields->theta_deg[counted[c]] = theta;
         }
       }
       return part;

@@ -57,8 +57,8 @@ struct StepTimes {
   double ids = 0, volume = 0, variance = 0, theta = 0, coordination = 0, fields = 0;
 };
 
-// The positions of ids in the first frame: a table over the range of the ids when they are dense
-// (LIGGGHTS numbers atoms 1..N), else a hash map.
+// The positions of ids in a list of them (the reference): a table over the range of the ids when they
+// are dense (LIGGGHTS numbers atoms 1..N), else a hash map.
 class IdIndex {
 public:
   static constexpr std::uint32_t kAbsent = UINT32_MAX;
@@ -130,18 +130,19 @@ private:
   UninitialisedVector<double> file_radius_;    // and its radii
   IdIndex index_of_id_;                        // id -> reference index
   double mean_radius_ = 0;
-  double centre_[3] = {0, 0, 0};
   Gyration gyration0_;        // of the first frame
   NeighbourLists neighbours_; // reference indices, r_ij < r_c in the first frame
   double distance_shift_ = 0; // near their mean distance in the first frame (in variance units)
   double volume0_ = 0;
 
   // The current frame restricted to reference particles, in reference order.
-  bool reference_order_ = false;        // every reference particle is there, gathered index = reference index
-  std::vector<std::uint32_t> slot_;     // reference index -> gathered index or kAbsent
-  std::vector<std::uint32_t> gathered_; // gathered index -> reference index
-  UninitialisedVector<double> gx_, gy_, gz_, gr_; // storage, unless the frame is in the reference order
-  Points current_;                 // the gathered positions (the frame's own when the ids agree)
+  // The frame's ids are the first frame's in its order: every reference particle is there, and the gathered
+  // index is the reference index.
+  bool reference_order_ = false;
+  std::vector<std::uint32_t> slot_;               // reference index -> gathered index or kAbsent
+  std::vector<std::uint32_t> gathered_;           // gathered index -> reference index
+  UninitialisedVector<double> gx_, gy_, gz_, gr_; // storage, unless the frame's own arrays serve
+  Points current_; // the gathered positions (the frame's own when it is in the order of the reference)
   const double *radius_ = nullptr; // and radii
 
   ContactCandidates candidates_;

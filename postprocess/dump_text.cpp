@@ -402,12 +402,12 @@ std::size_t count_lines_portable(const char *first, const char *last) {
 }
 
 #if defined(__x86_64__)
-// count_lines_portable 64 bytes at a time, with the prefetch of the token index.
+// count_lines_portable 64 bytes at a time, prefetching as the token index does.
 [[gnu::target("avx2,popcnt")]] std::size_t count_lines_avx2(const char *first, const char *last) {
   const __m256i newline = _mm256_set1_epi8('\n');
   std::size_t lines = 0;
   for (; last - first >= 64; first += 64) {
-    __builtin_prefetch(first + 2048);
+    __builtin_prefetch(first + kPrefetchDistance);
     const __m256i low = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(first)),
                   high = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(first + 32));
     lines += static_cast<std::size_t>(

@@ -397,6 +397,7 @@ public:
         g.owner_[slot] = cloud.owner(k);
       }
     });
+    g.bins_.point = {}; // the order is in the point arrays now
     g.find_window_highest(threads);
     return g;
   }

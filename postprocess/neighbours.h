@@ -2,11 +2,9 @@
 #pragma once
 
 #include "frame.h"
+#include "uninitialised.h"
 
 #include <cstdint>
-#include <memory>
-#include <new>
-#include <utility>
 #include <vector>
 
 namespace sinter {
@@ -18,19 +16,6 @@ struct Points {
   const double *z = nullptr;
   std::size_t n = 0;
 };
-
-// std::allocator, but resize() leaves new elements of trivial types uninitialised: their memory is first
-// touched by whoever fills them (fresh pages cost more than filling them).
-template <class T> struct UninitialisedAllocator : std::allocator<T> {
-  template <class U> struct rebind { using other = UninitialisedAllocator<U>; };
-  UninitialisedAllocator() = default;
-  template <class U> UninitialisedAllocator(const UninitialisedAllocator<U> &) noexcept {}
-  template <class U> void construct(U *p) noexcept { ::new (static_cast<void *>(p)) U; }
-  template <class U, class... Args> void construct(U *p, Args &&...args) {
-    ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
-  }
-};
-template <class T> using UninitialisedVector = std::vector<T, UninitialisedAllocator<T>>;
 
 // The neighbours j > i of each particle i in one array (compressed rows): those of particle i are
 // neighbour[first[i]] to neighbour[first[i + 1] - 1], in the order the search met them (which depends on

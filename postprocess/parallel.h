@@ -21,8 +21,14 @@ template <class Work> void run_on_threads(unsigned threads, const Work &work) {
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t)
-    pool.emplace_back(run, t);
+  try {
+    for (unsigned t = 1; t < threads; ++t)
+      pool.emplace_back(run, t);
+  } catch (...) { // a thread that could not start: the started ones end before the error goes on
+    for (auto &thread : pool)
+      thread.join();
+    throw;
+  }
   run(0);
   for (auto &thread : pool)
     thread.join();

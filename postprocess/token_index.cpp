@@ -91,10 +91,6 @@ inline void add_chunk(const ChunkMasks &m, std::uint32_t base, std::uint64_t &pr
   index.carriage_return = index.carriage_return || m.carriage_return != 0;
 }
 
-// How far ahead the text is prefetched (a hint: beyond the text it is harmless). The processor's
-// prefetcher alone falls behind: the file was read at half the memory bandwidth.
-constexpr std::size_t kPrefetchDistance = 2048;
-
 #if defined(__x86_64__)
 [[gnu::target("avx2")]] inline std::uint64_t byte_mask(__m256i low, __m256i high) {
   return static_cast<std::uint32_t>(_mm256_movemask_epi8(low)) |

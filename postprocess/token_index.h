@@ -19,6 +19,10 @@ struct TokenIndex {
   bool carriage_return = false; // a '\r' is in the block (it ends a line only right before '\n')
 };
 
+// How far ahead passes over dump text prefetch it (a hint: beyond the text it is harmless). The
+// processor's prefetcher alone falls behind: the file was read at half the memory bandwidth.
+inline constexpr std::size_t kPrefetchDistance = 2048;
+
 // Indexes the `size` (at most TokenIndex::kMaxBlock) bytes at `text`: with AVX2 where the processor has
 // it and SINTER_POST_SCALAR is not set (the tests run both), else index_tokens_portable.
 void index_tokens(const char *text, std::size_t size, TokenIndex &index);

@@ -543,9 +543,10 @@ TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
 }
 
 TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
-  // 50000 particles (many chunks of the threaded sums) that shrink and move at random: the same numbers,
-  // bit for bit, on 1, 2 and 3 threads, and the mean angle of a plain loop over acos.
-  Frame first = lattice_frame(50000, 1.9, 1, 21);
+  // 80000 particles (many chunks of the threaded sums, several threads for every step) that shrink and
+  // move at random: the same numbers, bit for bit, on 1, 2 and 3 threads, and the mean angle of a plain
+  // loop over acos.
+  Frame first = lattice_frame(80000, 1.9, 1, 21);
   const auto c = centroid(first);
   Frame later = shrunk(first, 0.95, c.data(), 10);
   std::mt19937_64 rng(4);
@@ -643,6 +644,27 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
     ASSERT_EQ(grown_shuffled.radius[k], grown.radius[shuffle[k]]);
     EXPECT_EQ(grown_shuffled.coordination[k], grown_in_order.coordination[shuffle[k]]);
   }
+  // With --intersect, particles missing from the later frame (in another order) are left out of the fields,
+  // the others stay in the first frame's order.
+  options.intersect = true;
+  Frame fewer = reordered(later, other);
+  const std::size_t kept = fewer.size() - 100;
+  for (auto *column : {&fewer.x, &fewer.y, &fewer.z, &fewer.radius})
+    column->resize(kept);
+  fewer.id.resize(kept);
+  fewer.type.resize(kept);
+  ParticleFields partial;
+  run(reordered(first, shuffle), fewer, partial);
+  std::vector<bool> present(first.size(), false);
+  for (std::size_t k = 0; k < kept; ++k)
+    present[other[k]] = true;
+  std::vector<std::int64_t> expected_ids;
+  for (std::size_t k = 0; k < first.size(); ++k)
+    if (present[shuffle[k]])
+      expected_ids.push_back(first.id[shuffle[k]]);
+  EXPECT_EQ(partial.id, expected_ids);
+  EXPECT_EQ(partial.x.size(), kept);
+  options.intersect = false;
   // Fields come in the first frame's order, whatever the order of the later frame.
   for (const ParticleFields *f : {&shuffled, &mixed})
     for (std::size_t k = 0; k < first.size(); ++k) {
@@ -657,26 +679,25 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
 }
 
 TEST(Neighbours, SpatialOrderIsAPermutationThatKeepsCellsTogether) {
+  // Points in the cells of edge 1 from the origin (a point there fixes the grid), away from their faces,
+  // so that the cell of each is known whatever margin the binning adds to the edge.
   std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> u(0, 10);
+  std::uniform_int_distribution<int> cell(0, 9);
+  std::uniform_real_distribution<double> inside(0.05, 0.95);
   Frame f;
   f.resize(5000);
-  for (std::size_t i = 0; i < f.size(); ++i)
-    f.x[i] = u(rng), f.y[i] = u(rng), f.z[i] = u(rng);
+  for (std::size_t i = 1; i < f.size(); ++i)
+    f.x[i] = cell(rng) + inside(rng), f.y[i] = cell(rng) + inside(rng), f.z[i] = cell(rng) + inside(rng);
   const Points points{f.x.data(), f.y.data(), f.z.data(), f.size()};
   const auto order = spatial_order(points, 1, 2);
   std::vector<std::uint32_t> sorted(order.begin(), order.end());
   std::sort(sorted.begin(), sorted.end());
   for (std::uint32_t k = 0; k < sorted.size(); ++k)
     ASSERT_EQ(sorted[k], k);
-  // Cells of edge 1 from the lowest point, row-major: their keys never decrease along the order, and
-  // within a cell the indices increase.
-  const double lo[3] = {*std::min_element(f.x.begin(), f.x.end()), *std::min_element(f.y.begin(), f.y.end()),
-                        *std::min_element(f.z.begin(), f.z.end())};
+  // Row-major cells: their keys never decrease along the order, and within a cell the indices increase.
   const auto key = [&](std::uint32_t i) {
-    return std::array<long, 3>{static_cast<long>(std::floor(f.z[i] - lo[2])),
-                               static_cast<long>(std::floor(f.y[i] - lo[1])),
-                               static_cast<long>(std::floor(f.x[i] - lo[0]))};
+    return std::array<long, 3>{static_cast<long>(std::floor(f.z[i])), static_cast<long>(std::floor(f.y[i])),
+                               static_cast<long>(std::floor(f.x[i]))};
   };
   for (std::size_t k = 1; k < order.size(); ++k) {
     ASSERT_LE(key(order[k - 1]), key(order[k])) << k;
@@ -689,6 +710,32 @@ TEST(Neighbours, SpatialOrderIsAPermutationThatKeepsCellsTogether) {
   const auto plain = spatial_order({f.x.data(), f.y.data(), f.z.data(), f.x.size()}, 1, 2);
   for (std::uint32_t k = 0; k < plain.size(); ++k)
     ASSERT_EQ(plain[k], k);
+}
+
+TEST(Neighbours, ListsAndSpatialOrderDoNotDependOnTheNumberOfThreads) {
+  // Enough points (2^18) for every threaded step to run on several threads: the same order and the same
+  // lists, entry by entry, on 1, 2 and 5 threads, in a free and in a periodic box.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0, 60);
+  Frame f;
+  f.resize(std::size_t{1} << 18);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    f.x[i] = u(rng), f.y[i] = u(rng), f.z[i] = u(rng);
+  Box periodic;
+  periodic.hi = {60, 60, 60};
+  periodic.periodic = {true, true, true};
+  const Points points{f.x.data(), f.y.data(), f.z.data(), f.size()};
+  const auto order = spatial_order(points, 1.5, 1);
+  for (const Box *box : {static_cast<const Box *>(nullptr), static_cast<const Box *>(&periodic)}) {
+    const NeighbourLists lists = find_neighbours(points, box, 1.5, 1);
+    EXPECT_GT(lists.pairs(), 2 * f.size());
+    for (unsigned threads : {2u, 5u}) {
+      EXPECT_EQ(spatial_order(points, 1.5, threads), order) << threads;
+      const NeighbourLists other = find_neighbours(points, box, 1.5, threads);
+      EXPECT_EQ(other.first, lists.first) << threads;
+      EXPECT_EQ(other.neighbour, lists.neighbour) << threads;
+    }
+  }
 }
 
 } // namespace
