@@ -323,12 +323,7 @@ void Analysis::gather(const Frame &frame) {
   if (std::equal(frame.id.begin(), frame.id.end(), file_ids_.begin(), file_ids_.end())) {
     // The first frame's ids in its order (LIGGGHTS writes them so with dump_modify sort id): the
     // positions are taken into the reference order by its permutation, without looking the ids up.
-    if (!reference_order_) {
-      slot_.resize(nref);
-      std::iota(slot_.begin(), slot_.end(), 0u);
-      gathered_.assign(slot_.begin(), slot_.end());
-      reference_order_ = true;
-    }
+    use_reference_slots();
     if (identity_order_) {
       current_ = {frame.x.data(), frame.y.data(), frame.z.data(), nref};
       radius_ = frame.radius.data();
@@ -472,10 +467,34 @@ const NeighbourLists &Analysis::candidates(const Frame &frame, const Points &poi
   return c.lists;
 }
 
+void Analysis::use_reference_slots() {
+  if (reference_order_)
+    return;
+  slot_.resize(reference_.size());
+  std::iota(slot_.begin(), slot_.end(), 0u);
+  gathered_.assign(slot_.begin(), slot_.end());
+  reference_order_ = true;
+}
+
 FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepTimes &times) {
+  return analyse_frame(frame, false, fields, times);
+}
+
+FrameMetrics Analysis::analyse_first(const Frame &first, ParticleFields *fields, StepTimes &times) {
+  return analyse_frame(first, true, fields, times);
+}
+
+FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFields *fields,
+                                     StepTimes &times) {
   {
     Stopwatch watch(times.ids);
-    gather(frame);
+    if (first) {
+      use_reference_slots();
+      current_ = reference_.points();
+      radius_ = reference_.radius.data();
+    } else {
+      gather(frame);
+    }
   }
   const std::size_t n = gathered_.size();
   FrameMetrics m;
@@ -492,9 +511,11 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
   Gyration now; // of this frame, where the volume or the test of the contact candidates needs it
   {
     Stopwatch watch(times.volume);
-    if (options_.volume == VolumeMethod::Gyration || box == nullptr)
+    if (first)
+      now = gyration0_;
+    else if (options_.volume == VolumeMethod::Gyration || box == nullptr)
       now = gyration(points, options_.threads);
-    const double v = volume(frame, points, now);
+    const double v = first ? volume0_ : volume(frame, points, now);
     m.densification = v > 0 && volume0_ > 0 ? volume0_ / v - 1 : kNaN;
   }
 
@@ -505,7 +526,9 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
   {
     Stopwatch watch(times.coordination);
     const double contact_range = n > 0 ? 2 * *std::max_element(radius_, radius_ + n) : 0;
-    if (reference_holds_contacts(points, box, now, contact_range)) {
+    // In the first frame, nothing has moved: the bound holds when it does for no displacement at all.
+    if (first ? options_.cutoff_factor * mean_radius_ >= contact_range
+              : reference_holds_contacts(points, box, now, contact_range)) {
       contact_lists = &neighbours_; // every reference particle is present: gathered = reference indices
       contacts_with_variance = fields == nullptr;
     } else {
@@ -612,44 +635,47 @@ FrameMetrics Analysis::analyse(const Frame &frame, ParticleFields *fields, StepT
                                  : std::nullopt;
     const bool vector_atan2 = avx2_enabled();
     const double *centre = gyration0_.centre;
-    const Moments angles = chunked_sum<Moments>(n, options_.threads, [&](std::size_t begin, std::size_t end) {
-      // theta = atan2(|d x v|, d . v), the arguments of a batch of counted particles gathered first, so
-      // that atan2 runs on the whole batch (4 at a time, where it can).
-      constexpr std::size_t kBatch = 256;
-      double sine[kBatch], cosine[kBatch];
-      std::uint32_t counted[kBatch];
-      Moments part;
-      for (std::size_t batch = begin; batch < end; batch += kBatch) {
-        std::size_t count = 0;
-        for (std::size_t k = batch; k < std::min(end, batch + kBatch); ++k) {
-          const std::uint32_t r = gathered_[k];
-          double x[3] = {points.x[k], points.y[k], points.z[k]};
-          if (rigid)
-            rigid->undo(x, x);
-          double d[3] = {x[0] - ref.x[r], x[1] - ref.y[r], x[2] - ref.z[r]};
-          if (wrapped != nullptr)
-            wrapped->minimum_image(d[0], d[1], d[2]);
-          const double v[3] = {centre[0] - ref.x[r], centre[1] - ref.y[r], centre[2] - ref.z[r]};
-          if (fields != nullptr)
-            std::copy(d, d + 3, &fields->displacement[3 * k]);
-          if (!(norm(d) > negligible && norm(v) > negligible))
-            continue;
-          const double cross[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2],
-                                   d[0] * v[1] - d[1] * v[0]};
-          sine[count] = norm(cross);
-          cosine[count] = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
-          counted[count++] = static_cast<std::uint32_t>(k);
-        }
-        atan2_in_place(sine, cosine, count, vector_atan2);
-        for (std::size_t c = 0; c < count; ++c) {
-          const double theta = sine[c] * kDegree;
-          part.add(theta);
-          if (fields != nullptr)
-            fields->theta_deg[counted[c]] = theta;
-        }
-      }
-      return part;
-    });
+    // In the first frame no particle has moved, and none counts (only the fields need the pass).
+    const std::size_t moved = first && fields == nullptr ? 0 : n;
+    const Moments angles =
+        chunked_sum<Moments>(moved, options_.threads, [&](std::size_t begin, std::size_t end) {
+          // theta = atan2(|d x v|, d . v), the arguments of a batch of counted particles gathered first, so
+          // that atan2 runs on the whole batch (4 at a time, where it can).
+          constexpr std::size_t kBatch = 256;
+          double sine[kBatch], cosine[kBatch];
+          std::uint32_t counted[kBatch];
+          Moments part;
+          for (std::size_t batch = begin; batch < end; batch += kBatch) {
+            std::size_t count = 0;
+            for (std::size_t k = batch; k < std::min(end, batch + kBatch); ++k) {
+              const std::uint32_t r = gathered_[k];
+              double x[3] = {points.x[k], points.y[k], points.z[k]};
+              if (rigid)
+                rigid->undo(x, x);
+              double d[3] = {x[0] - ref.x[r], x[1] - ref.y[r], x[2] - ref.z[r]};
+              if (wrapped != nullptr)
+                wrapped->minimum_image(d[0], d[1], d[2]);
+              const double v[3] = {centre[0] - ref.x[r], centre[1] - ref.y[r], centre[2] - ref.z[r]};
+              if (fields != nullptr)
+                std::copy(d, d + 3, &fields->displacement[3 * k]);
+              if (!(norm(d) > negligible && norm(v) > negligible))
+                continue;
+              const double cross[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2],
+                                       d[0] * v[1] - d[1] * v[0]};
+              sine[count] = norm(cross);
+              cosine[count] = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
+              counted[count++] = static_cast<std::uint32_t>(k);
+            }
+            atan2_in_place(sine, cosine, count, vector_atan2);
+            for (std::size_t c = 0; c < count; ++c) {
+              const double theta = sine[c] * kDegree;
+              part.add(theta);
+              if (fields != nullptr)
+                fields->theta_deg[counted[c]] = theta;
+            }
+          }
+          return part;
+        });
     m.theta_mean_deg = angles.count > 0 ? angles.sum / static_cast<double>(angles.count) : kNaN;
   }
 

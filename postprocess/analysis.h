@@ -79,6 +79,10 @@ public:
   Analysis(const Frame &first, const AnalysisOptions &options);
 
   FrameMetrics analyse(const Frame &frame, ParticleFields *fields, StepTimes &times);
+  // analyse() of the first frame itself, the one the analysis was built from (unchanged), without the work
+  // the reference has done: its positions are the reference's, no particle has moved, V = V0, and the
+  // reference neighbours hold its contacts.
+  FrameMetrics analyse_first(const Frame &first, ParticleFields *fields, StepTimes &times);
 
   double mean_radius() const { return mean_radius_; }
   const NeighbourLists &neighbours() const { return neighbours_; }
@@ -100,7 +104,11 @@ private:
     Gyration gyration;                  // of those positions
   };
 
+  // `first`: the frame is the first frame (analyse_first).
+  FrameMetrics analyse_frame(const Frame &frame, bool first, ParticleFields *fields, StepTimes &times);
   void gather(const Frame &frame);
+  // Gathered index = reference index for every reference particle (reference_order_).
+  void use_reference_slots();
   // Whether the reference neighbours hold every pair of this frame closer than contact_range.
   bool reference_holds_contacts(const Points &points, const Box *box, const Gyration &now,
                                 double contact_range) const;

@@ -24,9 +24,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     while (reader.next(frame)) {
       if (frame.size() > kMaxAnalysed)
         continue;
-      if (!analysis)
+      if (analysis) {
+        analysis->analyse(frame, &fields, times);
+      } else {
         analysis.emplace(frame, options);
-      analysis->analyse(frame, &fields, times);
+        analysis->analyse_first(frame, &fields, times);
+      }
     }
   } catch (const sinter::InputError &) {
   }

@@ -178,7 +178,9 @@ int run(int argc, char **argv) {
   std::size_t frames = 0;
   bool more = true;
   while (more) {
-    const sinter::FrameMetrics m = analysis.analyse(frame, vtk ? &fields : nullptr, t.steps);
+    sinter::ParticleFields *const frame_fields = vtk ? &fields : nullptr;
+    const sinter::FrameMetrics m = frames == 0 ? analysis.analyse_first(frame, frame_fields, t.steps)
+                                               : analysis.analyse(frame, frame_fields, t.steps);
     ++frames;
     const double time = dt ? static_cast<double>(m.step) * *dt : std::numeric_limits<double>::quiet_NaN();
     if (csv) {

@@ -678,6 +678,84 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
     }
 }
 
+// Equal, or both NaN.
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+bool same(const std::vector<double> &a, const std::vector<double> &b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](double u, double v) { return same(u, v); });
+}
+
+TEST(Analysis, AnalyseFirstGivesWhatAnalyseGivesForTheFirstFrame) {
+  // The shortcut of the first frame against the full analysis of it, bit for bit, in a free compact in
+  // random order (with and without fields, --remove-rotation, hull volume, raw variance), a periodic
+  // triclinic box, and unequal spheres whose contact range exceeds r_c (the contacts are searched); then
+  // a later frame gives the same on both.
+  std::mt19937_64 rng(14);
+  Frame lattice = lattice_frame(3000, 1.9, 1, 29);
+  std::vector<std::size_t> shuffle(lattice.size());
+  std::iota(shuffle.begin(), shuffle.end(), 0);
+  std::shuffle(shuffle.begin(), shuffle.end(), rng);
+  const Frame shuffled = reordered(lattice, shuffle);
+  Frame unequal_radii = shuffled;
+  std::uniform_real_distribution<double> radius(0.6, 2.4); // 2 R_max > r_c = 3 R_mean
+  for (double &r : unequal_radii.radius)
+    r = radius(rng);
+  const Frame periodic = random_in_tilted_box(2000, 2.5, rng), &unequal = unequal_radii;
+  struct Case {
+    const Frame *frame;
+    AnalysisOptions options;
+  };
+  std::vector<Case> cases;
+  for (const Frame *f : {&shuffled, &unequal, &periodic}) {
+    for (const bool with_fields : {false, true}) {
+      AnalysisOptions o;
+      o.particle_fields = with_fields;
+      cases.push_back({f, o});
+    }
+  }
+  AnalysisOptions other;
+  other.remove_rotation = true;
+  other.volume = VolumeMethod::Hull;
+  other.raw_variance = true;
+  other.particle_fields = true;
+  cases.push_back({&shuffled, other});
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const Frame &f = *cases[c].frame;
+    Frame moved = f;
+    moved.step = 5;
+    std::normal_distribution<double> noise(0, 0.05);
+    for (std::size_t i = 0; i < moved.size(); ++i)
+      moved.x[i] += noise(rng), moved.y[i] += noise(rng), moved.z[i] += noise(rng);
+    const Frame &later = moved;
+    Analysis shortcut(f, cases[c].options), full(f, cases[c].options);
+    for (const Frame *g : {&f, &later}) {
+      ParticleFields fa, fb;
+      StepTimes times;
+      ParticleFields *pa = cases[c].options.particle_fields ? &fa : nullptr;
+      ParticleFields *pb = cases[c].options.particle_fields ? &fb : nullptr;
+      const FrameMetrics a = g == &f ? shortcut.analyse_first(f, pa, times) : shortcut.analyse(*g, pa, times);
+      const FrameMetrics b = full.analyse(*g, pb, times);
+      EXPECT_EQ(a.step, b.step) << c;
+      EXPECT_EQ(a.n, b.n) << c;
+      EXPECT_TRUE(same(a.densification, b.densification))
+          << c << ": " << a.densification << " " << b.densification;
+      EXPECT_TRUE(same(a.variance, b.variance)) << c << ": " << a.variance << " " << b.variance;
+      EXPECT_TRUE(same(a.theta_mean_deg, b.theta_mean_deg)) << c;
+      EXPECT_TRUE(same(a.coordination_mean, b.coordination_mean)) << c;
+      EXPECT_GT(b.coordination_mean, 0) << c;
+      EXPECT_EQ(fa.id, fb.id) << c;
+      EXPECT_EQ(fa.coordination, fb.coordination) << c;
+      EXPECT_TRUE(same(fa.x, fb.x) && same(fa.radius, fb.radius) && same(fa.displacement, fb.displacement) &&
+                  same(fa.theta_deg, fb.theta_deg) && same(fa.distance_change, fb.distance_change))
+          << c;
+    }
+    EXPECT_EQ(shortcut.neighbour_searches(), full.neighbour_searches()) << c;
+    if (&f == &unequal) {
+      EXPECT_GE(shortcut.neighbour_searches(), 1u) << c;
+    }
+  }
+}
+
 TEST(Neighbours, SpatialOrderIsAPermutationThatKeepsCellsTogether) {
   // Points in the cells of edge 1 from the origin (a point there fixes the grid), away from their faces,
   // so that the cell of each is known whatever margin the binning adds to the edge.
