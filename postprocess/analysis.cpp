@@ -247,13 +247,14 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   if (options.remove_rotation && periodic_box(first) != nullptr)
     throw InputError(where(first) + ": --remove-rotation needs a free compact, but the box is periodic");
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
-  const double cutoff = options.cutoff_factor * mean_radius_;
+  cutoff_ = options.cutoff_factor * mean_radius_;
+  distance_scale_ = options.raw_variance ? 1 : 1 / mean_radius_;
   // The reference holds the first frame's particles in an order in space (cells of r_c), in which the
   // neighbours of a particle lie near it in memory: the passes over the pairs then read positions from
   // the cache whatever the order of the dump (LIGGGHTS numbers particles as they were inserted, at
   // random places).
   order_ = in_frame(first, [&] {
-    return spatial_order({first.x.data(), first.y.data(), first.z.data(), n}, cutoff, options.threads);
+    return spatial_order({first.x.data(), first.y.data(), first.z.data(), n}, cutoff_, options.threads);
   });
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
@@ -286,7 +287,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
   const Box *box = periodic_box(ref.box);
-  neighbours_ = search(first, points, box, cutoff, options.threads);
+  neighbours_ = search(first, points, box, cutoff_, options.threads);
   volume0_ = volume(first, points, gyration0_);
   // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:
   // the mean over the neighbours of up to kSample particles spread over the first frame.
@@ -298,7 +299,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
       double d[3];
       separation(box, ref.x.data(), ref.y.data(), ref.z.data(), static_cast<std::uint32_t>(i),
                  neighbours_.neighbour[k], d);
-      sample.add(norm(d) * (options.raw_variance ? 1 : 1 / mean_radius_));
+      sample.add(norm(d) * distance_scale_);
     }
   }
   distance_shift_ = sample.count > 0 ? sample.sum / static_cast<double>(sample.count) : 0;
@@ -435,14 +436,13 @@ bool still_holds_contacts(const Points &then, const Gyration &gyration_then, dou
 bool Analysis::reference_holds_contacts(const Points &points, const Box *box, const Gyration &now,
                                         double contact_range) const {
   const Reference &ref = reference_;
-  const double cutoff = options_.cutoff_factor * mean_radius_;
   if (gathered_.size() != ref.size()) // some reference particles are missing: the bound needs them all
     return false;
   const Points then = ref.points();
   if (box == nullptr)
-    return still_holds_contacts(then, gyration0_, cutoff, points, now, contact_range, options_.threads);
+    return still_holds_contacts(then, gyration0_, cutoff_, points, now, contact_range, options_.threads);
   // In a periodic box only at the reference positions themselves (the first frame).
-  return cutoff >= contact_range && std::equal(points.x, points.x + points.n, ref.x.begin()) &&
+  return cutoff_ >= contact_range && std::equal(points.x, points.x + points.n, ref.x.begin()) &&
          std::equal(points.y, points.y + points.n, ref.y.begin()) &&
          std::equal(points.z, points.z + points.n, ref.z.begin());
 }
@@ -527,8 +527,7 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
     Stopwatch watch(times.coordination);
     const double contact_range = n > 0 ? 2 * *std::max_element(radius_, radius_ + n) : 0;
     // In the first frame, nothing has moved: the bound holds when it does for no displacement at all.
-    if (first ? options_.cutoff_factor * mean_radius_ >= contact_range
-              : reference_holds_contacts(points, box, now, contact_range)) {
+    if (first ? cutoff_ >= contact_range : reference_holds_contacts(points, box, now, contact_range)) {
       contact_lists = &neighbours_; // every reference particle is present: gathered = reference indices
       contacts_with_variance = fields == nullptr;
     } else {
@@ -540,7 +539,6 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
   {
     // Sect. 3.2: population variance of the distances of the pairs fixed in the first frame.
     Stopwatch watch(times.variance);
-    const double scale = options_.raw_variance ? 1 : 1 / mean_radius_;
     const NeighbourLists &lists = neighbours_;
     struct PairSums {
       Moments distances; // of d - distance_shift_
@@ -572,7 +570,7 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
                                          double d[3];
                                          separation(pair_box, points.x, points.y, points.z, i, j, d);
                                          const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                                         sums.add(std::sqrt(d2) * scale - distance_shift_);
+                                         sums.add(std::sqrt(d2) * distance_scale_ - distance_shift_);
                                          if (count)
                                            touching += overlapping(d2, radius_[i], radius_[j]);
                                        }

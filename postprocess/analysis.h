@@ -138,6 +138,8 @@ private:
   UninitialisedVector<double> file_radius_;    // and its radii
   IdIndex index_of_id_;                        // id -> reference index
   double mean_radius_ = 0;
+  double cutoff_ = 0;         // r_c of the reference neighbours
+  double distance_scale_ = 1; // variance units per length: 1 / mean radius, or 1 with raw_variance
   Gyration gyration0_;        // of the first frame
   NeighbourLists neighbours_; // reference indices, r_ij < r_c in the first frame
   double distance_shift_ = 0; // near their mean distance in the first frame (in variance units)
