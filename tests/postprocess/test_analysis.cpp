@@ -581,20 +581,6 @@ TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
   EXPECT_NEAR(metrics[0].theta_mean_deg, sum / static_cast<double>(later.size()), 1e-9);
 }
 
-// The frame with its particles in the order `order` (particle k of the result is order[k] of f).
-Frame reordered(const Frame &f, const std::vector<std::size_t> &order) {
-  Frame g = f;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    g.id[k] = f.id[order[k]];
-    g.type[k] = f.type[order[k]];
-    g.x[k] = f.x[order[k]];
-    g.y[k] = f.y[order[k]];
-    g.z[k] = f.z[order[k]];
-    g.radius[k] = f.radius[order[k]];
-  }
-  return g;
-}
-
 TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
   // A lattice compact, shrunk and shaken, in lattice order; then the same frames with the particles in a
   // random order (as LIGGGHTS numbers inserted particles), and with a later frame in yet another order.

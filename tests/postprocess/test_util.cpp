@@ -80,10 +80,7 @@ std::vector<Frame> read_text(const std::string &text) {
   return frames;
 }
 
-Frame sorted_by_id(const Frame &f) {
-  std::vector<std::size_t> order(f.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.id[a] < f.id[b]; });
+Frame reordered(const Frame &f, const std::vector<std::size_t> &order) {
   Frame g = f;
   for (std::size_t k = 0; k < order.size(); ++k) {
     g.id[k] = f.id[order[k]];
@@ -95,6 +92,13 @@ Frame sorted_by_id(const Frame &f) {
       g.type[k] = f.type[order[k]];
   }
   return g;
+}
+
+Frame sorted_by_id(const Frame &f) {
+  std::vector<std::size_t> order(f.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.id[a] < f.id[b]; });
+  return reordered(f, order);
 }
 
 void expect_same_particles(const Frame &a, const Frame &b, double tolerance) {

@@ -33,6 +33,9 @@ template <class F> std::string error_of(F &&f) {
   return {};
 }
 
+// The frame with its particles in the order `order` (particle k of the result is order[k] of f).
+Frame reordered(const Frame &f, const std::vector<std::size_t> &order);
+
 // The particles in increasing id order.
 Frame sorted_by_id(const Frame &f);
 
