@@ -81,8 +81,10 @@ struct Layout {
   bool images() const { return image_column[0] || image_column[1] || image_column[2]; }
 };
 
-// `box`: the frame's box bounds, if read before the ATOMS header.
-Layout make_layout(std::string_view names, const LineReader &lines, std::string_view line, const Box *box) {
+// `box`: the frame's box bounds, if read before the ATOMS header. Without `read_types` the type column is
+// skipped like an unknown one.
+Layout make_layout(std::string_view names, const LineReader &lines, std::string_view line, const Box *box,
+                   bool read_types) {
   Layout layout;
   std::array<bool, static_cast<int>(Column::Diameter) + 1> seen{};
   std::vector<std::string_view> all;
@@ -116,13 +118,14 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
   if (!has(Column::Radius) && !has(Column::Diameter))
     lines.fail("no 'radius' or 'diameter' column", line);
   layout.has_diameter = !has(Column::Radius);
-  layout.has_type = has(Column::Type);
-  // Drop what is not used: x when xu is there, image flags of unwrapped axes, diameter next to radius.
+  layout.has_type = has(Column::Type) && read_types;
+  // Drop what is not used: x when xu is there, image flags of unwrapped axes, diameter next to radius,
+  // types not asked for.
   for (Column &c : layout.columns) {
     for (int d = 0; d < 3; ++d)
       if ((c == plain[d] && layout.unwrapped_column[d]) || (c == image[d] && !layout.image_column[d]))
         c = Column::Skip;
-    if (c == Column::Diameter && !layout.has_diameter)
+    if ((c == Column::Diameter && !layout.has_diameter) || (c == Column::Type && !layout.has_type))
       c = Column::Skip;
   }
   return layout;
@@ -315,11 +318,41 @@ private:
   // says into rows `row`, `row` + 1, ...; false at the first bad one.
   bool read_column(const Field &f, const char *first, const std::uint32_t *starts, const char *limit,
                    std::size_t row, std::size_t lines) const {
+    if (f.kind == Field::Positive)
+      return read_repeating_column(f, first, starts, limit, row, lines);
     const std::uint32_t *start = starts + f.column;
     for (std::size_t k = 0; k < lines; ++k, start += columns_)
       if (read_value(f, first + *start, limit, row + k) == nullptr)
         return false;
     return true;
+  }
+
+  // read_column for a column whose text often repeats from line to line, as the radius of equal spheres
+  // does: a field shorter than 8 bytes that has the same text and separator as the last one read takes
+  // its value (the separator was a valid field end then, so it is now).
+  bool read_repeating_column(const Field &f, const char *first, const std::uint32_t *starts,
+                             const char *limit, std::size_t row, std::size_t lines) const {
+    const std::uint32_t *start = starts + f.column;
+    std::uint64_t last_text = 0; // of the last field read, 0 for none
+    for (std::size_t k = 0; k < lines; ++k, start += columns_) {
+      const char *const token = first + *start;
+      const std::uint64_t text = limit - token >= 8 ? short_field_text(load_word(token)) : 0;
+      if (text != 0 && text == last_text) {
+        f.real[row + k] = f.real[row + k - 1];
+        continue;
+      }
+      if (read_value(f, token, limit, row + k) == nullptr)
+        return false;
+      last_text = text;
+    }
+    return true;
+  }
+
+  // The bytes of a field that starts the word `w` and the low 7 bits of the separator after it (which
+  // tell the separators below 33 apart), the rest 0; 0 when the field fills the word.
+  static std::uint64_t short_field_text(std::uint64_t w) {
+    const std::uint64_t separators = bytes_below_33(w);
+    return separators == 0 ? 0 : w & ((separators & (0 - separators)) - 1);
   }
 
   // Reads the value of field `f` (not Skip) at `token` into row `row`. Returns the end of the field, or
@@ -629,7 +662,8 @@ bool TextDumpReader::next(Frame &frame) {
     } else if (header.substr(0, 5) == "ATOMS" && (header.size() == 5 || is_space(header[5]))) {
       if (natoms < 0)
         lines_.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS", line);
-      const Layout layout = make_layout(header.substr(5), lines_, line, frame.box ? &*frame.box : nullptr);
+      const Layout layout =
+          make_layout(header.substr(5), lines_, line, frame.box ? &*frame.box : nullptr, read_types_);
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
       return true;
     } else {

@@ -17,10 +17,14 @@ public:
 
   // Reads the next frame into `frame` (reusing its storage); false at the end of the input.
   bool next(Frame &frame);
+  // Whether the frames read from now on take the type column (the default); without it they have no
+  // types, as if the column were not there, and its text is not checked.
+  void read_types(bool read) { read_types_ = read; }
 
 private:
   LineReader lines_;
   unsigned threads_;
+  bool read_types_ = true;
   std::array<std::vector<int>, 3> image_; // image flags of the atoms being read
 };
 

@@ -145,10 +145,13 @@ int run(int argc, char **argv) {
 
   const auto start_read = Clock::now();
   sinter::FrameSeries series(dumps, options.threads);
+  // Types go into the VTK fields, from the first frame only: the text of later frames' types is skipped.
+  series.read_types(!vtk_dir.empty());
   sinter::Frame frame;
   Timing t, first_frame;
   if (!series.next(frame))
     throw sinter::InputError(dumps.front() + ": no frames");
+  series.read_types(false);
   t.read += seconds_since(start_read);
 
   options.volume =

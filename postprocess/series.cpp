@@ -15,14 +15,22 @@ bool FrameSeries::next(Frame &frame) {
       ++file_;
       return in_order(frame);
     }
-    if (!text_)
+    if (!text_) {
       text_.emplace(path, threads_);
+      text_->read_types(read_types_);
+    }
     if (text_->next(frame))
       return in_order(frame);
     text_.reset();
     ++file_;
   }
   return false;
+}
+
+void FrameSeries::read_types(bool read) {
+  read_types_ = read;
+  if (text_)
+    text_->read_types(read);
 }
 
 bool FrameSeries::in_order(const Frame &frame) {

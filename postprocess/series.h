@@ -16,6 +16,9 @@ public:
 
   // Reads the next frame; false after the last. Throws InputError when the steps go backwards.
   bool next(Frame &frame);
+  // Whether the frames read from now on take the type column of text dumps (the default); see
+  // TextDumpReader::read_types. VTK files always give their types.
+  void read_types(bool read);
 
 private:
   bool in_order(const Frame &frame);
@@ -25,6 +28,7 @@ private:
   std::optional<TextDumpReader> text_; // open text file, if any
   std::optional<std::int64_t> last_step_;
   unsigned threads_;
+  bool read_types_ = true;
 };
 
 } // namespace sinter

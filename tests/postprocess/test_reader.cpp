@@ -158,6 +158,41 @@ TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
   }
 }
 
+TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
+  // The radius column takes the value of the line above when its text is the same: runs of equal texts,
+  // texts that share a prefix, texts of 8 bytes and more, radius inside the line and at its end, diameter.
+  const char *const radii[] = {
+      "1e-05", "1e-05",    "1e-05",    "2e-05",     "1e-051",     "1e-051",     "0.5",     "0.55",    "0.5",
+      "0.5",   "5",        "5",        "0.0000125", "0.0000125",  "1e-05",      "1.5e-05", "1.5e-05", "1e-5",
+      "1e-05", "12345678", "12345678", "1e-05",     "0.00001234", "0.00001234", "1e-05"};
+  const std::size_t n = std::size(radii);
+  const std::string head =
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(n) + "\nITEM: ATOMS ";
+  std::string inside = head + "id radius x y z\n", last = head + "id x y z radius\n",
+              diameter = head + "id x y z diameter\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string id = std::to_string(k + 1);
+    inside += id + " " + radii[k] + " 0 0 0\n";
+    last += id + " 0 0 0 " + radii[k] + "\n";
+    diameter += id + " 0 0 0 " + radii[k] + "\n";
+  }
+  const Frame a = read_text(inside).at(0), b = read_text(last).at(0), c = read_text(diameter).at(0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double expected = std::strtod(radii[k], nullptr);
+    EXPECT_EQ(a.radius[k], expected) << k << ": " << radii[k];
+    EXPECT_EQ(b.radius[k], expected) << k << ": " << radii[k];
+    EXPECT_EQ(c.radius[k], expected / 2) << k << ": " << radii[k];
+  }
+  // A bad text after a run of good ones is still read, and reported.
+  std::string bad = head + "id x y z radius\n";
+  for (std::size_t k = 1; k < n; ++k)
+    bad += std::to_string(k) + " 0 0 0 1e-05\n";
+  bad += std::to_string(n) + " 0 0 0 1e-05x\n";
+  EXPECT_EQ(error_of([&] { read_text(bad); }), "mem:" + std::to_string(n + 5) +
+                                                   ": bad value '1e-05x' in column 5: '" + std::to_string(n) +
+                                                   " 0 0 0 1e-05x'");
+}
+
 TEST(ParseNumber, IntegersAgreeWithFromChars) {
   std::vector<std::string> texts = {"0",
                                     "-0",
@@ -626,6 +661,35 @@ TEST(Series, ReadsFilesInTurnAndRejectsStepsGoingBack) {
   EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20, 30}));
   EXPECT_EQ(message,
             (dir / "a.dump").string() + ": step 10 comes after step 30; give the dumps in step order");
+}
+
+TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
+  // Without types, the type column is skipped like an unknown one: its text is not checked.
+  const auto dir = scratch_dir();
+  const std::string head = "ITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id type x y z radius\n";
+  write_file(dir / "t.dump", "ITEM: TIMESTEP\n0\n" + head + "1 3 0 0 0 1\n2 4 1 0 0 1\n" +
+                                 "ITEM: TIMESTEP\n5\n" + head + "1 abc 0 0 0 1\n2 4 1 0 0 1\n");
+  const std::string path = (dir / "t.dump").string();
+  Frame g;
+  FrameSeries all({path});
+  ASSERT_TRUE(all.next(g));
+  EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
+  EXPECT_EQ(error_of([&] { all.next(g); }), path + ":13: bad value 'abc' in column 2: '1 abc 0 0 0 1'");
+  FrameSeries first_only({path});
+  ASSERT_TRUE(first_only.next(g));
+  EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
+  first_only.read_types(false);
+  ASSERT_TRUE(first_only.next(g));
+  EXPECT_EQ(g.step, 5);
+  EXPECT_TRUE(g.type.empty());
+  EXPECT_EQ(g.x, (std::vector<double>{0, 1}));
+  FrameSeries none({path});
+  none.read_types(false);
+  for (int frame = 0; frame < 2; ++frame) {
+    ASSERT_TRUE(none.next(g));
+    EXPECT_TRUE(g.type.empty());
+  }
+  EXPECT_FALSE(none.next(g));
 }
 
 } // namespace
