@@ -249,13 +249,19 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
   cutoff_ = options.cutoff_factor * mean_radius_;
   distance_scale_ = options.raw_variance ? 1 : 1 / mean_radius_;
-  // The reference holds the first frame's particles in an order in space (cells of r_c), in which the
-  // neighbours of a particle lie near it in memory: the passes over the pairs then read positions from
-  // the cache whatever the order of the dump (LIGGGHTS numbers particles as they were inserted, at
-  // random places).
-  order_ = in_frame(first, [&] {
-    return spatial_order({first.x.data(), first.y.data(), first.z.data(), n}, cutoff_, options.threads);
+  // The reference holds the first frame's particles in an order in space (by the cells of the neighbour
+  // search: r_c / 4 along x, r_c across), in which the neighbours of a particle lie near it in memory:
+  // the passes over the pairs then read positions from the cache whatever the order of the dump
+  // (LIGGGHTS numbers particles as they were inserted, at random places).
+  std::optional<Binning> cells = in_frame(first, [&] {
+    return search_cells({first.x.data(), first.y.data(), first.z.data(), n}, cutoff_, options.threads);
   });
+  if (cells) {
+    order_ = std::move(cells->point);
+  } else {
+    order_.resize(n);
+    std::iota(order_.begin(), order_.end(), 0u);
+  }
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
     identity_order_ = order_[r] == r;
@@ -265,8 +271,12 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   file_ids_.resize(n);
   file_radius_.resize(n);
   ref.id.resize(n);
-  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z, &ref.radius})
-    values->resize(n);
+  // The positions with the padding that the search in their order reads.
+  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z}) {
+    values->resize(n + kSortedPadding);
+    std::fill_n(values->begin() + static_cast<std::ptrdiff_t>(n), kSortedPadding, 0.0);
+  }
+  ref.radius.resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
   for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
@@ -287,7 +297,12 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
   const Box *box = periodic_box(ref.box);
-  neighbours_ = search(first, points, box, cutoff_, options.threads);
+  // The reference is in the order of the search's cells: in a free compact they serve again.
+  if (cells && box == nullptr)
+    neighbours_ = in_frame(
+        first, [&] { return find_sorted_neighbours(points, std::move(*cells), cutoff_, options.threads); });
+  else
+    neighbours_ = search(first, points, box, cutoff_, options.threads);
   volume0_ = volume(first, points, gyration0_);
   // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:
   // the mean over the neighbours of up to kSample particles spread over the first frame.

@@ -124,8 +124,8 @@ private:
   // The first frame's particles in the order order_.
   struct Reference {
     UninitialisedVector<std::int64_t> id;
-    UninitialisedVector<double> x, y, z, radius;
-    UninitialisedVector<int> type; // empty without a type column
+    UninitialisedVector<double> x, y, z, radius; // x, y, z with kSortedPadding entries beyond size()
+    UninitialisedVector<int> type;               // empty without a type column
     std::optional<Box> box;
     std::size_t size() const { return id.size(); }
     Points points() const { return {x.data(), y.data(), z.data(), size()}; }

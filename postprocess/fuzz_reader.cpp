@@ -21,7 +21,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     sinter::ParticleFields fields;
     sinter::AnalysisOptions options;
     options.intersect = size % 2 == 0;
+    // Types of the first frame only, as sinter-post reads them with --vtk, or none.
+    reader.read_types(size % 8 >= 4);
     while (reader.next(frame)) {
+      reader.read_types(false);
       if (frame.size() > kMaxAnalysed)
         continue;
       if (analysis) {

@@ -205,8 +205,8 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
 // number. Points may be read up to 3 beyond each range. The squared distance is computed as nanoflann's
 // L2_Simple_Adaptor does, (0 + dx^2 + dy^2) + dz^2 without fused multiply-adds, so both find the same pairs.
 struct Candidates {
-  const double *x, *y, *z;
-  const std::uint32_t *owner;
+  const double *x = nullptr, *y = nullptr, *z = nullptr;
+  const std::uint32_t *owner = nullptr;
 };
 std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t query, double radius2,
                         const std::uint32_t *begin, const std::uint32_t *end, int rows, std::uint32_t *out) {
@@ -281,82 +281,6 @@ NearKernel near_kernel() {
   return near_scalar;
 }
 
-// Points binned into a uniform grid of cells of edges edge[d] (a little more) over their bounding box:
-// the cells in row-major order (x fastest), the points of each cell in increasing order (a stable
-// counting sort on up to `threads` threads, each with a contiguous run of points: each counts its points
-// in every cell; a cell's points start after those of the cells before it and, within the cell, those of
-// a thread after those of the threads before it). Empty when the points fill their bounding box too
-// sparsely (more than 8 cells per point, e.g. with far outliers).
-struct Binning {
-  double lo[3] = {0, 0, 0};
-  double inverse[3] = {0, 0, 0}; // cells per length
-  std::ptrdiff_t dims[3] = {1, 1, 1};
-  std::vector<std::uint32_t> start;         // first slot of each cell, then the point count
-  UninitialisedVector<std::uint32_t> point; // the point in each slot
-
-  static std::optional<Binning> make(const Points &p, const double (&edge)[3], unsigned threads) {
-    constexpr double kMargin = 1e-6;
-    constexpr double kMaxCellsPerAxis = 1 << 21;
-    Binning b;
-    const std::size_t count = p.n;
-    if (count == 0)
-      return std::nullopt;
-    double hi[3] = {p.x[0], p.y[0], p.z[0]};
-    std::copy(hi, hi + 3, b.lo);
-    for (std::size_t k = 0; k < count; ++k) {
-      const double r[3] = {p.x[k], p.y[k], p.z[k]};
-      for (int d = 0; d < 3; ++d) {
-        b.lo[d] = r[d] < b.lo[d] ? r[d] : b.lo[d];
-        hi[d] = r[d] > hi[d] ? r[d] : hi[d];
-      }
-    }
-    double cells = 1;
-    for (int d = 0; d < 3; ++d) {
-      b.inverse[d] = 1 / (edge[d] * (1 + kMargin));
-      const double extent = (hi[d] - b.lo[d]) * b.inverse[d];
-      if (!(extent < kMaxCellsPerAxis))
-        return std::nullopt;
-      b.dims[d] = static_cast<std::ptrdiff_t>(extent) + 1;
-      cells *= static_cast<double>(b.dims[d]);
-    }
-    if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
-      return std::nullopt;
-    const auto ncells = static_cast<std::size_t>(cells);
-    threads = useful_threads(count, threads);
-    std::vector<std::uint32_t> cell(count);
-    std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
-    for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-      next[t].assign(ncells, 0);
-      for (std::size_t k = begin; k < end; ++k) {
-        const double r[3] = {p.x[k], p.y[k], p.z[k]};
-        cell[k] = static_cast<std::uint32_t>(b.cell_of(r));
-        ++next[t][cell[k]];
-      }
-    });
-    b.start.resize(ncells + 1);
-    std::uint32_t placed = 0;
-    for (std::size_t c = 0; c < ncells; ++c) {
-      b.start[c] = placed;
-      for (std::vector<std::uint32_t> &slots : next)
-        placed += std::exchange(slots[c], placed);
-    }
-    b.start[ncells] = placed;
-    b.point.resize(count);
-    for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-      for (std::size_t k = begin; k < end; ++k)
-        b.point[next[t][cell[k]]++] = static_cast<std::uint32_t>(k);
-    });
-    return b;
-  }
-
-  std::ptrdiff_t coordinate(const double *p, int d) const {
-    return std::min(dims[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo[d]) * inverse[d]));
-  }
-  std::ptrdiff_t cell_of(const double *p) const {
-    return (coordinate(p, 2) * dims[1] + coordinate(p, 1)) * dims[0] + coordinate(p, 0);
-  }
-};
-
 // The points of a cloud sorted into a uniform grid of cells of edge cutoff / kSplit[d] along axis d (a
 // little more): a point within the cutoff of another lies at most kSplit[d] cells away along axis d, also
 // after the rounding of the cell coordinates, which stays far below the margin for grids of at most 2^21
@@ -368,25 +292,33 @@ class Grid {
 public:
   static constexpr int kSplit[3] = {4, 1, 1};
 
+  Grid() = default;
+  Grid(const Grid &) = delete; // points_ may point into its own storage
+  Grid &operator=(const Grid &) = delete;
+  Grid(Grid &&) = default;
+  Grid &operator=(Grid &&) = default;
+
+  static constexpr double edge(double cutoff, int d) { return cutoff / kSplit[d]; }
+
   // Empty when the points fill their bounding box too sparsely for a grid (far outliers): then the
   // kd-tree is the better search.
   static std::optional<Grid> make(const Cloud &cloud, double cutoff, unsigned threads) {
-    const double edge[3] = {cutoff / kSplit[0], cutoff / kSplit[1], cutoff / kSplit[2]};
-    std::optional<Binning> bins = Binning::make(cloud.points, edge, threads);
+    const double edges[3] = {edge(cutoff, 0), edge(cutoff, 1), edge(cutoff, 2)};
+    std::optional<Binning> bins = Binning::make(cloud.points, edges, threads);
     if (!bins)
       return std::nullopt;
     Grid g;
     g.bins_ = std::move(*bins);
     const Points &p = cloud.points;
     const std::size_t count = p.n;
-    // Left uninitialised (their pages are first touched by the threads that fill them), but for the 3
-    // more read by near_avx2 beyond the last range.
+    // Left uninitialised (their pages are first touched by the threads that fill them), but for the
+    // kSortedPadding more read by near_avx2 beyond the last range.
     for (UninitialisedVector<double> *coordinate : {&g.x_, &g.y_, &g.z_}) {
-      coordinate->resize(count + 3);
-      std::fill_n(coordinate->begin() + static_cast<std::ptrdiff_t>(count), 3, 0.0);
+      coordinate->resize(count + kSortedPadding);
+      std::fill_n(coordinate->begin() + static_cast<std::ptrdiff_t>(count), kSortedPadding, 0.0);
     }
-    g.owner_.resize(count + 3);
-    std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(count), 3, 0u);
+    g.owner_.resize(count + kSortedPadding);
+    std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(count), kSortedPadding, 0u);
     threads = useful_threads(count, threads);
     for_each_range(count, threads, [&](unsigned, std::size_t begin, std::size_t end) {
       for (std::size_t slot = begin; slot < end; ++slot) {
@@ -398,6 +330,25 @@ public:
       }
     });
     g.bins_.point = {}; // the order is in the point arrays now
+    g.points_ = {g.x_.data(), g.y_.data(), g.z_.data(), g.owner_.data()};
+    g.find_window_highest(threads);
+    return g;
+  }
+
+  // The grid of points that are in the order of `cells` already (see find_sorted_neighbours): their own
+  // arrays, each point its own particle.
+  static Grid sorted(const Points &p, Binning cells, unsigned threads) {
+    Grid g;
+    g.bins_ = std::move(cells);
+    g.bins_.point = {};
+    g.owner_.resize(p.n + kSortedPadding);
+    std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(p.n), kSortedPadding, 0u);
+    threads = useful_threads(p.n, threads);
+    for_each_range(p.n, threads, [&](unsigned, std::size_t begin, std::size_t end) {
+      std::iota(g.owner_.begin() + static_cast<std::ptrdiff_t>(begin),
+                g.owner_.begin() + static_cast<std::ptrdiff_t>(end), static_cast<std::uint32_t>(begin));
+    });
+    g.points_ = {p.x, p.y, p.z, g.owner_.data()};
     g.find_window_highest(threads);
     return g;
   }
@@ -430,8 +381,7 @@ public:
       }
     if (found.size() < candidates + 3)
       found.resize(2 * candidates + 3);
-    return near({x_.data(), y_.data(), z_.data(), owner_.data()}, q, query, radius2, begin, end, rows,
-                found.data());
+    return near(points_, q, query, radius2, begin, end, rows, found.data());
   }
 
 private:
@@ -445,7 +395,7 @@ private:
     for_each_range(cells, threads, [&](unsigned, std::size_t begin, std::size_t end) {
       for (std::size_t c = begin; c < end; ++c)
         for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
-          window_highest_[c] = std::max(window_highest_[c], owner_[k]);
+          window_highest_[c] = std::max(window_highest_[c], points_.owner[k]);
     });
     // Windows of 2, 4, 8 and 9 cells, each pass in place (it reads ahead of what it writes).
     for (const std::size_t step : {1, 2, 4, 1})
@@ -454,21 +404,83 @@ private:
   }
 
   Binning bins_;
-  UninitialisedVector<double> x_, y_, z_;    // the points in cell order
-  UninitialisedVector<std::uint32_t> owner_; // their particles
+  Candidates points_;                        // the points in cell order and their particles
+  UninitialisedVector<double> x_, y_, z_;    // storage of the points, unless they are in that order
+  UninitialisedVector<std::uint32_t> owner_; // storage of their particles
   std::vector<std::uint32_t> window_highest_;
 };
 
 } // namespace
 
-UninitialisedVector<std::uint32_t> spatial_order(const Points &points, double cell, unsigned threads) {
+std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], unsigned threads) {
+  constexpr double kMargin = 1e-6;
+  constexpr double kMaxCellsPerAxis = 1 << 21;
+  Binning b;
+  const std::size_t count = p.n;
+  if (count == 0)
+    return std::nullopt;
+  double hi[3] = {p.x[0], p.y[0], p.z[0]};
+  std::copy(hi, hi + 3, b.lo);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double r[3] = {p.x[k], p.y[k], p.z[k]};
+    for (int d = 0; d < 3; ++d) {
+      b.lo[d] = r[d] < b.lo[d] ? r[d] : b.lo[d];
+      hi[d] = r[d] > hi[d] ? r[d] : hi[d];
+    }
+  }
+  double cells = 1;
+  for (int d = 0; d < 3; ++d) {
+    b.inverse[d] = 1 / (edge[d] * (1 + kMargin));
+    const double extent = (hi[d] - b.lo[d]) * b.inverse[d];
+    if (!(extent < kMaxCellsPerAxis))
+      return std::nullopt;
+    b.dims[d] = static_cast<std::ptrdiff_t>(extent) + 1;
+    cells *= static_cast<double>(b.dims[d]);
+  }
+  if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
+    return std::nullopt;
+  const auto ncells = static_cast<std::size_t>(cells);
+  threads = useful_threads(count, threads);
+  std::vector<std::uint32_t> cell(count);
+  std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
+  for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    next[t].assign(ncells, 0);
+    for (std::size_t k = begin; k < end; ++k) {
+      const double r[3] = {p.x[k], p.y[k], p.z[k]};
+      cell[k] = static_cast<std::uint32_t>(b.cell_of(r));
+      ++next[t][cell[k]];
+    }
+  });
+  b.start.resize(ncells + 1);
+  std::uint32_t placed = 0;
+  for (std::size_t c = 0; c < ncells; ++c) {
+    b.start[c] = placed;
+    for (std::vector<std::uint32_t> &slots : next)
+      placed += std::exchange(slots[c], placed);
+  }
+  b.start[ncells] = placed;
+  b.point.resize(count);
+  for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k)
+      b.point[next[t][cell[k]]++] = static_cast<std::uint32_t>(k);
+  });
+  return b;
+}
+
+std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads) {
   if (points.n >= UINT32_MAX)
     throw InputError("too many particles for the neighbour search: " + std::to_string(points.n));
-  if (std::optional<Binning> bins = Binning::make(points, {cell, cell, cell}, threads))
-    return std::move(bins->point);
-  UninitialisedVector<std::uint32_t> order(points.n);
-  std::iota(order.begin(), order.end(), 0u);
-  return order;
+  const double edges[3] = {Grid::edge(cutoff, 0), Grid::edge(cutoff, 1), Grid::edge(cutoff, 2)};
+  return Binning::make(points, edges, threads);
+}
+
+NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, double cutoff, unsigned threads) {
+  const Grid grid = Grid::sorted(points, std::move(cells), threads);
+  const double radius2 = cutoff * cutoff;
+  return collect_neighbours(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
+    const double q[3] = {points.x[i], points.y[i], points.z[i]};
+    return grid.find(q, i, radius2, near, found);
+  });
 }
 
 NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads) {

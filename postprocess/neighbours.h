@@ -4,7 +4,10 @@
 #include "frame.h"
 #include "uninitialised.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace sinter {
@@ -28,10 +31,43 @@ struct NeighbourLists {
   std::size_t pairs() const { return neighbour.size(); }
 };
 
-// An order of the points in which near ones are near: order[k] is the k-th point, by cells of edge `cell`
-// in row-major order and by index within a cell (by index alone when the points fill their bounding box
-// too sparsely for cells, e.g. with far outliers).
-UninitialisedVector<std::uint32_t> spatial_order(const Points &points, double cell, unsigned threads);
+// Points binned into a uniform grid of cells of edges edge[d] (a little more) over their bounding box:
+// the cells in row-major order (x fastest), the points of each cell in increasing order (a stable
+// counting sort on up to `threads` threads, each with a contiguous run of points: each counts its points
+// in every cell; a cell's points start after those of the cells before it and, within the cell, those of
+// a thread after those of the threads before it). The same for any number of threads.
+struct Binning {
+  double lo[3] = {0, 0, 0};
+  double inverse[3] = {0, 0, 0}; // cells per length
+  std::ptrdiff_t dims[3] = {1, 1, 1};
+  std::vector<std::uint32_t> start;         // first slot of each cell, then the point count
+  UninitialisedVector<std::uint32_t> point; // the point in each slot
+
+  // Empty when the points fill their bounding box too sparsely (more than 8 cells per point, e.g. with
+  // far outliers).
+  static std::optional<Binning> make(const Points &p, const double (&edge)[3], unsigned threads);
+
+  std::ptrdiff_t coordinate(const double *p, int d) const {
+    return std::min(dims[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo[d]) * inverse[d]));
+  }
+  std::ptrdiff_t cell_of(const double *p) const {
+    return (coordinate(p, 2) * dims[1] + coordinate(p, 1)) * dims[0] + coordinate(p, 0);
+  }
+};
+
+// The points binned into the cells of the grid in which find_neighbours looks for pairs closer than
+// `cutoff` (edges cutoff / 4 along x and cutoff across); point[k] is then an order in which near points
+// are near. Empty when the points are too sparse for the grid (find_neighbours takes a kd-tree then).
+std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads);
+
+// How many entries beyond the last point find_sorted_neighbours reads (and ignores) in each point array.
+inline constexpr std::size_t kSortedPadding = 3;
+
+// find_neighbours(points, nullptr, cutoff, threads), the same lists, for points in the order of
+// `cells` = search_cells(original, cutoff, ...) (point k is the original point cells.point[k], which is
+// not read and may be gone), without binning or copying them again. Each point array must be readable
+// kSortedPadding entries beyond points.n.
+NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, double cutoff, unsigned threads);
 
 // All unordered pairs of points closer than `cutoff`, each once as a neighbour j > i of particle i. Along
 // the periodic directions of `box` (may be null) distances follow the minimum-image convention; the box

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 namespace sinter::test {
@@ -742,26 +743,41 @@ TEST(Analysis, AnalyseFirstGivesWhatAnalyseGivesForTheFirstFrame) {
   }
 }
 
-TEST(Neighbours, SpatialOrderIsAPermutationThatKeepsCellsTogether) {
-  // Points in the cells of edge 1 from the origin (a point there fixes the grid), away from their faces,
-  // so that the cell of each is known whatever margin the binning adds to the edge.
+// The order of the points by the search's cells, the identity without cells.
+std::vector<std::uint32_t> order_of(const Points &points, double cutoff, unsigned threads) {
+  const std::optional<Binning> cells = search_cells(points, cutoff, threads);
+  std::vector<std::uint32_t> order(points.n);
+  if (cells)
+    order.assign(cells->point.begin(), cells->point.end());
+  else
+    std::iota(order.begin(), order.end(), 0u);
+  return order;
+}
+
+TEST(Neighbours, SearchCellsOrderThePointsByCellAndKeepCellsTogether) {
+  // With the cutoff 1, cells of 1/4 along x and 1 across from the origin (a point there fixes the grid);
+  // the points lie away from their faces, so that the cell of each is known whatever margin the binning
+  // adds to the edges.
   std::mt19937_64 rng(8);
   std::uniform_int_distribution<int> cell(0, 9);
   std::uniform_real_distribution<double> inside(0.05, 0.95);
   Frame f;
   f.resize(5000);
   for (std::size_t i = 1; i < f.size(); ++i)
-    f.x[i] = cell(rng) + inside(rng), f.y[i] = cell(rng) + inside(rng), f.z[i] = cell(rng) + inside(rng);
+    f.x[i] = (cell(rng) + inside(rng)) / 4, f.y[i] = cell(rng) + inside(rng),
+    f.z[i] = cell(rng) + inside(rng);
   const Points points{f.x.data(), f.y.data(), f.z.data(), f.size()};
-  const auto order = spatial_order(points, 1, 2);
-  std::vector<std::uint32_t> sorted(order.begin(), order.end());
+  const std::optional<Binning> cells = search_cells(points, 1, 2);
+  ASSERT_TRUE(cells);
+  const std::vector<std::uint32_t> order(cells->point.begin(), cells->point.end());
+  std::vector<std::uint32_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   for (std::uint32_t k = 0; k < sorted.size(); ++k)
     ASSERT_EQ(sorted[k], k);
   // Row-major cells: their keys never decrease along the order, and within a cell the indices increase.
   const auto key = [&](std::uint32_t i) {
     return std::array<long, 3>{static_cast<long>(std::floor(f.z[i])), static_cast<long>(std::floor(f.y[i])),
-                               static_cast<long>(std::floor(f.x[i]))};
+                               static_cast<long>(std::floor(4 * f.x[i]))};
   };
   for (std::size_t k = 1; k < order.size(); ++k) {
     ASSERT_LE(key(order[k - 1]), key(order[k])) << k;
@@ -769,16 +785,71 @@ TEST(Neighbours, SpatialOrderIsAPermutationThatKeepsCellsTogether) {
       EXPECT_LT(order[k - 1], order[k]);
     }
   }
-  // A far outlier leaves too few points per cell: the order of the indices.
+  // Each cell's slots start where the points of the cells before it end.
+  ASSERT_EQ(cells->start.size(),
+            static_cast<std::size_t>(cells->dims[0] * cells->dims[1] * cells->dims[2]) + 1);
+  for (std::size_t c = 0; c + 1 < cells->start.size(); ++c)
+    for (std::uint32_t slot = cells->start[c]; slot < cells->start[c + 1]; ++slot) {
+      const std::uint32_t i = order[slot];
+      const double r[3] = {f.x[i], f.y[i], f.z[i]};
+      ASSERT_EQ(cells->cell_of(r), static_cast<std::ptrdiff_t>(c)) << slot;
+    }
+  // A far outlier leaves too few points per cell: no cells.
   f.x.push_back(1e9), f.y.push_back(0), f.z.push_back(0);
-  const auto plain = spatial_order({f.x.data(), f.y.data(), f.z.data(), f.x.size()}, 1, 2);
-  for (std::uint32_t k = 0; k < plain.size(); ++k)
-    ASSERT_EQ(plain[k], k);
+  EXPECT_FALSE(search_cells({f.x.data(), f.y.data(), f.z.data(), f.x.size()}, 1, 2));
+}
+
+// The points of `f` in the order `order`, each array with kSortedPadding more.
+struct SortedPoints {
+  std::vector<double> x, y, z;
+  Points points() const { return {x.data(), y.data(), z.data(), x.size() - kSortedPadding}; }
+};
+SortedPoints sorted_points(const Frame &f, const std::vector<std::uint32_t> &order) {
+  SortedPoints s;
+  for (const std::uint32_t i : order) {
+    s.x.push_back(f.x[i]);
+    s.y.push_back(f.y[i]);
+    s.z.push_back(f.z[i]);
+  }
+  for (std::vector<double> *v : {&s.x, &s.y, &s.z})
+    v->resize(v->size() + kSortedPadding, 7.0); // padding near the points, to be ignored
+  return s;
+}
+
+TEST(Neighbours, SortedPointsGiveTheListsOfTheSearchOfThosePoints) {
+  // find_sorted_neighbours with the cells of the original points: the lists find_neighbours makes of the
+  // sorted points, entry by entry, for uniform, lattice and clustered points.
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int shape = 0; shape < 3; ++shape)
+    for (const double cutoff : {0.1, 0.35}) {
+      Frame f;
+      f.resize(4000);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const double spread = shape == 2 && i % 2 ? 0.05 : 1;
+        f.x[i] = shape == 1 ? cutoff * static_cast<double>(i % 16) : spread * u(rng);
+        f.y[i] = shape == 1 ? cutoff * static_cast<double>(i / 16 % 16) : spread * u(rng);
+        f.z[i] = shape == 1 ? cutoff * static_cast<double>(i / 256) : spread * u(rng);
+      }
+      const Points original{f.x.data(), f.y.data(), f.z.data(), f.size()};
+      const SortedPoints s = sorted_points(f, order_of(original, cutoff, 2));
+      const NeighbourLists expected = find_neighbours(s.points(), nullptr, cutoff, 2);
+      EXPECT_GT(expected.pairs(), f.size() / 2);
+      for (unsigned threads : {1u, 2u}) {
+        std::optional<Binning> cells = search_cells(original, cutoff, threads);
+        ASSERT_TRUE(cells);
+        cells->point = {}; // not needed by the search
+        const NeighbourLists lists = find_sorted_neighbours(s.points(), std::move(*cells), cutoff, threads);
+        EXPECT_EQ(lists.first, expected.first) << shape << " " << cutoff << " " << threads;
+        EXPECT_EQ(lists.neighbour, expected.neighbour) << shape << " " << cutoff << " " << threads;
+      }
+    }
 }
 
 TEST(Neighbours, ListsAndSpatialOrderDoNotDependOnTheNumberOfThreads) {
   // Enough points (2^18) for every threaded step to run on several threads: the same order and the same
-  // lists, entry by entry, on 1, 2 and 5 threads, in a free and in a periodic box.
+  // lists, entry by entry, on 1, 2 and 5 threads, in a free and in a periodic box, and for the points in
+  // the order of the cells.
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(0, 60);
   Frame f;
@@ -789,16 +860,27 @@ TEST(Neighbours, ListsAndSpatialOrderDoNotDependOnTheNumberOfThreads) {
   periodic.hi = {60, 60, 60};
   periodic.periodic = {true, true, true};
   const Points points{f.x.data(), f.y.data(), f.z.data(), f.size()};
-  const auto order = spatial_order(points, 1.5, 1);
+  const auto order = order_of(points, 1.5, 1);
+  const SortedPoints s = sorted_points(f, order);
+  const auto sorted_lists = [&](unsigned threads) {
+    std::optional<Binning> cells = search_cells(points, 1.5, threads);
+    return find_sorted_neighbours(s.points(), std::move(*cells), 1.5, threads);
+  };
+  const NeighbourLists sorted = sorted_lists(1);
   for (const Box *box : {static_cast<const Box *>(nullptr), static_cast<const Box *>(&periodic)}) {
     const NeighbourLists lists = find_neighbours(points, box, 1.5, 1);
     EXPECT_GT(lists.pairs(), 2 * f.size());
     for (unsigned threads : {2u, 5u}) {
-      EXPECT_EQ(spatial_order(points, 1.5, threads), order) << threads;
+      EXPECT_EQ(order_of(points, 1.5, threads), order) << threads;
       const NeighbourLists other = find_neighbours(points, box, 1.5, threads);
       EXPECT_EQ(other.first, lists.first) << threads;
       EXPECT_EQ(other.neighbour, lists.neighbour) << threads;
     }
+  }
+  for (unsigned threads : {2u, 5u}) {
+    const NeighbourLists other = sorted_lists(threads);
+    EXPECT_EQ(other.first, sorted.first) << threads;
+    EXPECT_EQ(other.neighbour, sorted.neighbour) << threads;
   }
 }
 
