@@ -250,18 +250,22 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   cutoff_ = options.cutoff_factor * mean_radius_;
   distance_scale_ = options.raw_variance ? 1 : 1 / mean_radius_;
   // The reference holds the first frame's particles in an order in space (by the cells of the neighbour
-  // search: r_c / 4 along x, r_c across), in which the neighbours of a particle lie near it in memory:
-  // the passes over the pairs then read positions from the cache whatever the order of the dump
-  // (LIGGGHTS numbers particles as they were inserted, at random places).
-  std::optional<Binning> cells = in_frame(first, [&] {
-    return search_cells({first.x.data(), first.y.data(), first.z.data(), n}, cutoff_, options.threads);
-  });
-  if (cells) {
-    order_ = std::move(cells->point);
+  // search's grid), in which the neighbours of a particle lie near it in memory: the passes over the pairs
+  // then read positions from the cache whatever the order of the dump (LIGGGHTS numbers particles as they
+  // were inserted, at random places).
+  const Points first_points{first.x.data(), first.y.data(), first.z.data(), n};
+  std::optional<Binning> cells =
+      in_frame(first, [&] { return search_cells(first_points, cutoff_, options.threads); });
+  // Points too sparse for the grid (outliers) may still fill cubes of r_c, which give an order in space.
+  std::optional<Binning> cubes =
+      cells ? std::nullopt : Binning::make(first_points, {cutoff_, cutoff_, cutoff_}, options.threads);
+  if (std::optional<Binning> &binned = cells ? cells : cubes) {
+    order_ = std::move(binned->point);
   } else {
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), 0u);
   }
+  cubes.reset();
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
     identity_order_ = order_[r] == r;
@@ -298,11 +302,13 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   gyration0_ = gyration(points, options.threads);
   const Box *box = periodic_box(ref.box);
   // The reference is in the order of the search's cells: in a free compact they serve again.
-  if (cells && box == nullptr)
+  if (cells && box == nullptr) {
     neighbours_ = in_frame(
         first, [&] { return find_sorted_neighbours(points, std::move(*cells), cutoff_, options.threads); });
-  else
+  } else {
+    cells.reset();
     neighbours_ = search(first, points, box, cutoff_, options.threads);
+  }
   volume0_ = volume(first, points, gyration0_);
   // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:
   // the mean over the neighbours of up to kSample particles spread over the first frame.

@@ -329,7 +329,8 @@ private:
 
   // read_column for a column whose text often repeats from line to line, as the radius of equal spheres
   // does: a field shorter than 8 bytes that has the same text and separator as the last one read takes
-  // its value (the separator was a valid field end then, so it is now).
+  // its value (the separator was a valid field end then, so it is now: there is no '\r', which ends a
+  // field only before '\n', in the blocks read by column).
   bool read_repeating_column(const Field &f, const char *first, const std::uint32_t *starts,
                              const char *limit, std::size_t row, std::size_t lines) const {
     const std::uint32_t *start = starts + f.column;

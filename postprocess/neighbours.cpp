@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <numeric>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -340,7 +341,6 @@ public:
   static Grid sorted(const Points &p, Binning cells, unsigned threads) {
     Grid g;
     g.bins_ = std::move(cells);
-    g.bins_.point = {};
     g.owner_.resize(p.n + kSortedPadding);
     std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(p.n), kSortedPadding, 0u);
     threads = useful_threads(p.n, threads);
@@ -475,6 +475,10 @@ std::optional<Binning> search_cells(const Points &points, double cutoff, unsigne
 }
 
 NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, double cutoff, unsigned threads) {
+  if (cells.start.empty() || cells.start.back() != points.n)
+    throw std::logic_error("find_sorted_neighbours: the cells hold " +
+                           std::to_string(cells.start.empty() ? 0 : cells.start.back()) + " points, not " +
+                           std::to_string(points.n));
   const Grid grid = Grid::sorted(points, std::move(cells), threads);
   const double radius2 = cutoff * cutoff;
   return collect_neighbours(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {

@@ -57,7 +57,8 @@ struct Binning {
 
 // The points binned into the cells of the grid in which find_neighbours looks for pairs closer than
 // `cutoff` (edges cutoff / 4 along x and cutoff across); point[k] is then an order in which near points
-// are near. Empty when the points are too sparse for the grid (find_neighbours takes a kd-tree then).
+// are near. Empty when the points are too sparse for the grid (find_neighbours then takes a kd-tree, but
+// for the particles of a periodic box with their images).
 std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads);
 
 // How many entries beyond the last point find_sorted_neighbours reads (and ignores) in each point array.

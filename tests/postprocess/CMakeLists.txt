@@ -79,6 +79,9 @@ cli_test(volume_box_without_box "${data}/liggghts_periodic_0.vtp|--volume|box" -
 cli_test(no_such_file "${out}/none.dump" -DFAIL=1 "-DSTDERR=File does not exist")
 cli_test(timing "${corpus}/simple.dump|--timing|--csv|${out}/t.csv"
          "-DSTDERR=timing: 2 frames, 3 particles.*first frame +later frames \\(mean\\)\n +read\\+parse +[0-9.]+ +[0-9.]+\n.*coordination.*analysis \\(sum of steps\\)")
+# The later frames' VTK fields carry the first frame's types (only the first frame's type column is read).
+cli_test(vtk_types "${data}/liggghts_periodic.dump|--vtk|${out}/vtk_types" -DFILE=${out}/vtk_types/sinter_1500.vtp
+         "-DFILE_REGEX=Name=\"type\" format=\"appended\" RangeMin=\"1\"")
 cli_test(vtk_series "${data}/liggghts_periodic.dump|--vtk|${out}/vtk|--dt|2e-6" -DFILE=${out}/vtk/sinter.pvd
          "-DFILE_REGEX=timestep=\"0\" part=\"0\" file=\"sinter_0.vtp\".*timestep=\"0\\.003[0-9]*\" part=\"0\" file=\"sinter_1500.vtp\"")
 

@@ -617,6 +617,26 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
     EXPECT_EQ(r.coordination_mean, m.coordination_mean);
     EXPECT_NEAR(r.densification, m.densification, 1e-12);
   }
+  // An outlier far along x makes the points too sparse for the search's grid, not for cubes of r_c, which
+  // then give the reference's order (the kd-tree finds the pairs).
+  const auto with_outlier = [](const Frame &f) {
+    Frame g = f;
+    g.resize(f.size() + 1);
+    g.id.back() = -1;
+    g.x.back() = 500;
+    g.y.back() = g.z.back() = 0;
+    g.radius.back() = 1;
+    return g;
+  };
+  ParticleFields outlier_in_order, outlier_shuffled;
+  const FrameMetrics o = run(with_outlier(first), with_outlier(later), outlier_in_order);
+  const FrameMetrics os =
+      run(with_outlier(reordered(first, shuffle)), with_outlier(reordered(later, shuffle)), outlier_shuffled);
+  EXPECT_EQ(o.n, first.size() + 1);
+  EXPECT_NEAR(o.variance, m.variance, 1e-13 * m.variance);
+  EXPECT_NEAR(os.variance, o.variance, 1e-13 * o.variance);
+  EXPECT_NEAR(os.theta_mean_deg, o.theta_mean_deg, 1e-11);
+  EXPECT_EQ(os.coordination_mean, o.coordination_mean);
   // Radii that change (here grow, so that more spheres touch) are read from the frame.
   Frame grown = later;
   for (double &r : grown.radius)
@@ -863,8 +883,7 @@ TEST(Neighbours, ListsAndSpatialOrderDoNotDependOnTheNumberOfThreads) {
   const auto order = order_of(points, 1.5, 1);
   const SortedPoints s = sorted_points(f, order);
   const auto sorted_lists = [&](unsigned threads) {
-    std::optional<Binning> cells = search_cells(points, 1.5, threads);
-    return find_sorted_neighbours(s.points(), std::move(*cells), 1.5, threads);
+    return find_sorted_neighbours(s.points(), search_cells(points, 1.5, threads).value(), 1.5, threads);
   };
   const NeighbourLists sorted = sorted_lists(1);
   for (const Box *box : {static_cast<const Box *>(nullptr), static_cast<const Box *>(&periodic)}) {

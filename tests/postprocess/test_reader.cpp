@@ -183,6 +183,12 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
     EXPECT_EQ(b.radius[k], expected) << k << ": " << radii[k];
     EXPECT_EQ(c.radius[k], expected / 2) << k << ": " << radii[k];
   }
+  // The separator is part of the text compared: after "0.5 ", "0.5\v" is a bad value.
+  const std::string vertical_tab =
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id radius x y z\n"
+      "1 0.5 0 0 0\n2 0.5\v 0 0 0\n";
+  EXPECT_EQ(error_of([&] { read_text(vertical_tab); }),
+            "mem:7: bad value '0.5\v' in column 2: '2 0.5\v 0 0 0'");
   // A bad text after a run of good ones is still read, and reported.
   std::string bad = head + "id x y z radius\n";
   for (std::size_t k = 1; k < n; ++k)
