@@ -203,12 +203,14 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
 
 // The particles owner[k], k in [begin[r], end[r]) of the `rows` ranges, above `query` whose points lie
 // within sqrt(radius2) of q: written to the front of `out` (room for all candidates + 3), returns their
-// number. Points may be read up to 3 beyond each range. The squared distance is computed as nanoflann's
+// number. With kSorted, candidate k is particle k itself (owner is not read) and every candidate lies above
+// the query. Points may be read up to 3 beyond each range. The squared distance is computed as nanoflann's
 // L2_Simple_Adaptor does, (0 + dx^2 + dy^2) + dz^2 without fused multiply-adds, so both find the same pairs.
 struct Candidates {
   const double *x = nullptr, *y = nullptr, *z = nullptr;
   const std::uint32_t *owner = nullptr;
 };
+template <bool kSorted>
 std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t query, double radius2,
                         const std::uint32_t *begin, const std::uint32_t *end, int rows, std::uint32_t *out) {
   std::size_t hits = 0;
@@ -216,8 +218,9 @@ std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t quer
     for (std::uint32_t k = begin[r]; k < end[r]; ++k) {
       // Every candidate is written, the hits are kept: no unpredictable branch.
       const double dx = q[0] - c.x[k], dy = q[1] - c.y[k], dz = q[2] - c.z[k];
-      out[hits] = c.owner[k];
-      hits += (dx * dx + dy * dy + dz * dz < radius2) & (c.owner[k] > query);
+      const std::uint32_t j = kSorted ? k : c.owner[k];
+      out[hits] = j;
+      hits += (dx * dx + dy * dy + dz * dz < radius2) & (kSorted || j > query);
     }
   return hits;
 }
@@ -225,10 +228,10 @@ std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t quer
 #if defined(__x86_64__)
 // near_scalar 4 candidates at a time: the mask of the hits selects a shuffle that packs their particles
 // to the front of 4 lanes, all 4 are stored and the hits counted.
-[[gnu::target("avx2,popcnt")]] std::size_t near_avx2(const Candidates &c, const double *q,
-                                                     std::uint32_t query, double radius2,
-                                                     const std::uint32_t *begin, const std::uint32_t *end,
-                                                     int rows, std::uint32_t *out) {
+template <bool kSorted>
+[[gnu::target("avx2,popcnt")]] std::size_t
+near_avx2(const Candidates &c, const double *q, std::uint32_t query, double radius2,
+          const std::uint32_t *begin, const std::uint32_t *end, int rows, std::uint32_t *out) {
   static constexpr auto kPack = [] {
     std::array<std::array<std::uint8_t, 16>, 16> pack{};
     for (unsigned mask = 0; mask < 16; ++mask) {
@@ -246,7 +249,8 @@ std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t quer
                 r2 = _mm256_set1_pd(radius2);
   // Unsigned comparison j > query as a signed one, both shifted by 2^31.
   const __m128i sign = _mm_set1_epi32(INT_MIN),
-                above = _mm_xor_si128(_mm_set1_epi32(static_cast<int>(query)), sign);
+                above = _mm_xor_si128(_mm_set1_epi32(static_cast<int>(query)), sign),
+                lanes = _mm_setr_epi32(0, 1, 2, 3);
   std::size_t hits = 0;
   for (int r = 0; r < rows; ++r)
     for (std::uint32_t k = begin[r]; k < end[r]; k += 4) {
@@ -255,12 +259,15 @@ std::size_t near_scalar(const Candidates &c, const double *q, std::uint32_t quer
                     dz = _mm256_sub_pd(qz, _mm256_loadu_pd(c.z + k));
       const __m256d d2 =
           _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-      const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i *>(c.owner + k));
+      const __m128i j = kSorted ? _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), lanes)
+                                : _mm_loadu_si128(reinterpret_cast<const __m128i *>(c.owner + k));
       const unsigned in_range = 15u >> (4 - std::min(4u, end[r] - k));
+      const unsigned above_query =
+          kSorted ? 15u
+                  : static_cast<unsigned>(
+                        _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(_mm_xor_si128(j, sign), above))));
       const unsigned mask = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(d2, r2, _CMP_LT_OQ))) &
-                            static_cast<unsigned>(_mm_movemask_ps(
-                                _mm_castsi128_ps(_mm_cmpgt_epi32(_mm_xor_si128(j, sign), above)))) &
-                            in_range;
+                            above_query & in_range;
       const __m128i packed =
           _mm_shuffle_epi8(j, _mm_loadu_si128(reinterpret_cast<const __m128i *>(kPack[mask].data())));
       _mm_storeu_si128(reinterpret_cast<__m128i *>(out + hits), packed);
@@ -274,12 +281,12 @@ using NearKernel = std::size_t (*)(const Candidates &, const double *, std::uint
                                    const std::uint32_t *, const std::uint32_t *, int, std::uint32_t *);
 
 // near_avx2 where avx2_enabled() (the tests run both).
-NearKernel near_kernel() {
+template <bool kSorted> NearKernel near_kernel() {
 #if defined(__x86_64__)
   if (avx2_enabled())
-    return near_avx2;
+    return near_avx2<kSorted>;
 #endif
-  return near_scalar;
+  return near_scalar<kSorted>;
 }
 
 // The points of a cloud sorted into a uniform grid of cells of edge cutoff / kSplit[d] along axis d (a
@@ -337,46 +344,49 @@ public:
   }
 
   // The grid of points that are in the order of `cells` already (see find_sorted_neighbours): their own
-  // arrays, each point its own particle.
-  static Grid sorted(const Points &p, Binning cells, unsigned threads) {
+  // arrays, each point its own particle; it is searched with find<true>.
+  static Grid sorted(const Points &p, Binning cells) {
     Grid g;
     g.bins_ = std::move(cells);
-    g.owner_.resize(p.n + kSortedPadding);
-    std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(p.n), kSortedPadding, 0u);
-    threads = useful_threads(p.n, threads);
-    for_each_range(p.n, threads, [&](unsigned, std::size_t begin, std::size_t end) {
-      std::iota(g.owner_.begin() + static_cast<std::ptrdiff_t>(begin),
-                g.owner_.begin() + static_cast<std::ptrdiff_t>(end), static_cast<std::uint32_t>(begin));
-    });
-    g.points_ = {p.x, p.y, p.z, g.owner_.data()};
-    g.find_window_highest(threads);
+    g.points_ = {p.x, p.y, p.z, nullptr};
     return g;
   }
 
   // Puts every particle j above `query` whose point lies within sqrt(radius2) of `q` at the front of
-  // `found`; returns their number.
+  // `found`; returns their number. kSorted: for a grid made by sorted(), `query` being the particle at q.
+  template <bool kSorted>
   std::size_t find(const double *q, std::uint32_t query, double radius2, NearKernel near,
                    std::vector<std::uint32_t> &found) const {
     constexpr int kRows = (2 * kSplit[1] + 1) * (2 * kSplit[2] + 1);
-    std::ptrdiff_t first[3], last[3];
+    std::ptrdiff_t cell[3], first[3], last[3];
     for (int d = 0; d < 3; ++d) {
-      const std::ptrdiff_t c = bins_.coordinate(q, d);
-      first[d] = std::max<std::ptrdiff_t>(0, c - kSplit[d]);
-      last[d] = std::min(bins_.dims[d] - 1, c + kSplit[d]);
+      cell[d] = bins_.coordinate(q, d);
+      first[d] = std::max<std::ptrdiff_t>(0, cell[d] - kSplit[d]);
+      last[d] = std::min(bins_.dims[d] - 1, cell[d] + kSplit[d]);
     }
     // The cells of a row along x are consecutive in the sorted points. Rows of particles below `query`
-    // only are skipped: in a dump ordered in space (a lattice, LIGGGHTS' sorted atoms), about half.
+    // only are skipped: in a dump ordered in space (a lattice, LIGGGHTS' sorted atoms), about half. In a
+    // sorted grid these are the rows before the query's (in z, then y), and in its own row the particles
+    // up to the query.
     std::uint32_t begin[kRows], end[kRows];
     int rows = 0;
     std::size_t candidates = 0;
-    for (std::ptrdiff_t z = first[2]; z <= last[2]; ++z)
-      for (std::ptrdiff_t y = first[1]; y <= last[1]; ++y) {
+    for (std::ptrdiff_t z = kSorted ? cell[2] : first[2]; z <= last[2]; ++z)
+      for (std::ptrdiff_t y = kSorted && z == cell[2] ? cell[1] : first[1]; y <= last[1]; ++y) {
         const std::ptrdiff_t row = (z * bins_.dims[1] + y) * bins_.dims[0];
-        if (window_highest_[static_cast<std::size_t>(row + first[0])] <= query)
+        std::uint32_t row_begin = bins_.start[static_cast<std::size_t>(row + first[0])];
+        const std::uint32_t row_end = bins_.start[static_cast<std::size_t>(row + last[0] + 1)];
+        if constexpr (kSorted) {
+          if (z == cell[2] && y == cell[1])
+            row_begin = std::max(row_begin, query + 1);
+        } else if (window_highest_[static_cast<std::size_t>(row + first[0])] <= query) {
           continue;
-        begin[rows] = bins_.start[static_cast<std::size_t>(row + first[0])];
-        end[rows] = bins_.start[static_cast<std::size_t>(row + last[0] + 1)];
-        candidates += end[rows] - begin[rows];
+        }
+        if (row_begin >= row_end)
+          continue;
+        begin[rows] = row_begin;
+        end[rows] = row_end;
+        candidates += row_end - row_begin;
         ++rows;
       }
     if (found.size() < candidates + 3)
@@ -479,11 +489,11 @@ NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, doubl
     throw std::logic_error("find_sorted_neighbours: the cells hold " +
                            std::to_string(cells.start.empty() ? 0 : cells.start.back()) + " points, not " +
                            std::to_string(points.n));
-  const Grid grid = Grid::sorted(points, std::move(cells), threads);
+  const Grid grid = Grid::sorted(points, std::move(cells));
   const double radius2 = cutoff * cutoff;
-  return collect_neighbours(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
+  return collect_neighbours(points.n, threads, [&, near = near_kernel<true>()](std::uint32_t i, auto &found) {
     const double q[3] = {points.x[i], points.y[i], points.z[i]};
-    return grid.find(q, i, radius2, near, found);
+    return grid.find<true>(q, i, radius2, near, found);
   });
 }
 
@@ -495,9 +505,10 @@ NeighbourLists find_neighbours(const Points &points, const Box *box, double cuto
   const Cloud cloud = make_cloud(points, box, cutoff);
   const double radius2 = cutoff * cutoff;
   if (const std::optional<Grid> grid = Grid::make(cloud, cutoff, threads))
-    return collect_neighbours(points.n, threads, [&, near = near_kernel()](std::uint32_t i, auto &found) {
-      return grid->find(cloud.point(i).data(), i, radius2, near, found);
-    });
+    return collect_neighbours(points.n, threads,
+                              [&, near = near_kernel<false>()](std::uint32_t i, auto &found) {
+                                return grid->find<false>(cloud.point(i).data(), i, radius2, near, found);
+                              });
   const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32));
   const nanoflann::SearchParams params(32, 0, false);
   return collect_neighbours(points.n, threads, [&](std::uint32_t i, std::vector<std::uint32_t> &found) {
