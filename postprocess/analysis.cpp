@@ -13,7 +13,7 @@
 #include <type_traits>
 #include <utility>
 
-#if defined(SINTER_LIBMVEC)
+#if defined(__x86_64__)
 #include <immintrin.h>
 #endif
 
@@ -47,6 +47,78 @@ struct Moments {
 
 // Whether spheres of radii ri and rj at squared centre distance d2 overlap.
 inline bool overlapping(double d2, double ri, double rj) { return d2 < (ri + rj) * (ri + rj); }
+
+// The sums of the distances of pairs (Sect. 3.2) and of the overlapping pairs among them.
+struct PairSums {
+  Moments distances; // of d * scale - shift
+  std::size_t contacts = 0;
+  PairSums &operator+=(const PairSums &other) {
+    distances += other.distances;
+    contacts += other.contacts;
+    return *this;
+  }
+};
+
+#if defined(__x86_64__)
+// PairSums of the neighbours of reference particles [begin, end) of a free compact, 4 neighbours at a time
+// (gathered with AVX2): the positions and radii of reference particle r are at slot[r], or at r when
+// `slot` is null; particles whose slot is `absent` are left out; the contacts are counted too when
+// `radius` is not null. Each distance is computed as the one-by-one loop computes it; only the order of
+// the additions differs.
+[[gnu::target("avx2,popcnt")]] PairSums pair_sums_avx2(const NeighbourLists &lists, const std::uint32_t *slot,
+                                                       std::uint32_t absent, const Points &points,
+                                                       const double *radius, double scale, double shift,
+                                                       std::size_t begin, std::size_t end) {
+  const __m256d zero = _mm256_setzero_pd(), scales = _mm256_set1_pd(scale), shifts = _mm256_set1_pd(shift);
+  const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3), missing = _mm_set1_epi32(static_cast<int>(absent));
+  __m256d sum = zero, squares = zero;
+  std::size_t count = 0, contacts = 0;
+  for (std::size_t r = begin; r < end; ++r) {
+    const std::uint32_t i = slot != nullptr ? slot[r] : static_cast<std::uint32_t>(r);
+    if (i == absent)
+      continue;
+    const __m256d xi = _mm256_set1_pd(points.x[i]), yi = _mm256_set1_pd(points.y[i]),
+                  zi = _mm256_set1_pd(points.z[i]), ri = _mm256_set1_pd(radius != nullptr ? radius[i] : 0);
+    const std::uint32_t last = lists.first[r + 1];
+    for (std::uint32_t k = lists.first[r]; k < last; k += 4) {
+      // The lanes of the row: the masked loads and gathers read nothing beyond it.
+      const __m128i row = _mm_cmpgt_epi32(_mm_set1_epi32(static_cast<int>(last - k)), lanes);
+      __m128i j = _mm_maskload_epi32(reinterpret_cast<const int *>(lists.neighbour.data() + k), row);
+      if (slot != nullptr)
+        j = _mm_mask_i32gather_epi32(missing, reinterpret_cast<const int *>(slot), j, row, 4);
+      const __m128i present = _mm_andnot_si128(_mm_cmpeq_epi32(j, missing), row);
+      const __m256d in_row = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(present));
+      const __m256d dx = _mm256_sub_pd(_mm256_mask_i32gather_pd(zero, points.x, j, in_row, 8), xi),
+                    dy = _mm256_sub_pd(_mm256_mask_i32gather_pd(zero, points.y, j, in_row, 8), yi),
+                    dz = _mm256_sub_pd(_mm256_mask_i32gather_pd(zero, points.z, j, in_row, 8), zi);
+      const __m256d d2 =
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+      const __m256d u =
+          _mm256_and_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_sqrt_pd(d2), scales), shifts), in_row);
+      sum = _mm256_add_pd(sum, u);
+      squares = _mm256_add_pd(squares, _mm256_mul_pd(u, u));
+      const unsigned lane_mask = static_cast<unsigned>(_mm256_movemask_pd(in_row));
+      count += static_cast<std::size_t>(__builtin_popcount(lane_mask));
+      if (radius != nullptr) {
+        const __m256d touch = _mm256_add_pd(ri, _mm256_mask_i32gather_pd(zero, radius, j, in_row, 8));
+        contacts += static_cast<std::size_t>(
+            __builtin_popcount(static_cast<unsigned>(_mm256_movemask_pd(
+                                   _mm256_cmp_pd(d2, _mm256_mul_pd(touch, touch), _CMP_LT_OQ))) &
+                               lane_mask));
+      }
+    }
+  }
+  alignas(32) double s[4], q[4];
+  _mm256_store_pd(s, sum);
+  _mm256_store_pd(q, squares);
+  PairSums sums;
+  sums.distances.count = count;
+  sums.distances.sum = (s[0] + s[1]) + (s[2] + s[3]);
+  sums.distances.squares = (q[0] + q[1]) + (q[2] + q[3]);
+  sums.contacts = contacts;
+  return sums;
+}
+#endif
 
 class Stopwatch {
 public:
@@ -561,21 +633,20 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
     // Sect. 3.2: population variance of the distances of the pairs fixed in the first frame.
     Stopwatch watch(times.variance);
     const NeighbourLists &lists = neighbours_;
-    struct PairSums {
-      Moments distances; // of d - distance_shift_
-      std::size_t contacts = 0;
-      PairSums &operator+=(const PairSums &other) {
-        distances += other.distances;
-        contacts += other.contacts;
-        return *this;
-      }
-    };
     // Over the neighbour lists of reference particles, with the gathered index of a reference index from
     // `slot` (no lookup when the frame is in the reference order). `periodic` and `count` (the contacts
     // too) are constants, so that the loop of a free compact calls no function (Box::minimum_image) and
     // its sums stay in registers.
     const auto pair_sums = [&](const auto &slot, auto periodic, auto count) {
       const Box *pair_box = periodic ? box : nullptr;
+#if defined(__x86_64__)
+      if (!periodic && avx2_enabled())
+        return chunked_sum<PairSums>(
+            lists.particles(), options_.threads, [&](std::size_t begin, std::size_t end) {
+              return pair_sums_avx2(lists, reference_order_ ? nullptr : slot_.data(), kAbsent, points,
+                                    count ? radius_ : nullptr, distance_scale_, distance_shift_, begin, end);
+            });
+#endif
       return chunked_sum<PairSums>(lists.particles(), options_.threads,
                                    [&](std::size_t begin, std::size_t end) {
                                      Moments sums;

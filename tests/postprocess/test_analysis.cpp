@@ -1,5 +1,6 @@
 // Known answers of the agglomeration measures (paper Sect. 3.1, 3.2; densification in Sect. 3).
 #include "analysis.h"
+#include "cpu.h"
 #include "neighbours.h"
 #include "synthetic.h"
 #include "test_util.h"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -582,16 +584,34 @@ TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
   EXPECT_NEAR(metrics[0].theta_mean_deg, sum / static_cast<double>(later.size()), 1e-9);
 }
 
+// `f` shrunk by `factor` about its centroid at step 10, each coordinate then moved by a normal deviate of
+// `sigma` (seeded by `seed`).
+Frame shrunk_and_shaken(const Frame &f, double factor, double sigma, unsigned seed) {
+  const auto c = centroid(f);
+  Frame g = shrunk(f, factor, c.data(), 10);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0, sigma);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    g.x[i] += noise(rng), g.y[i] += noise(rng), g.z[i] += noise(rng);
+  return g;
+}
+
+// `f` without its last `count` particles.
+Frame without_last(Frame f, std::size_t count) {
+  const std::size_t kept = f.size() - count;
+  for (auto *column : {&f.x, &f.y, &f.z, &f.radius})
+    column->resize(kept);
+  f.id.resize(kept);
+  f.type.resize(std::min(f.type.size(), kept));
+  return f;
+}
+
 TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
   // A lattice compact, shrunk and shaken, in lattice order; then the same frames with the particles in a
   // random order (as LIGGGHTS numbers inserted particles), and with a later frame in yet another order.
   const Frame first = lattice_frame(3000, 1.9, 1, 23);
-  const auto c = centroid(first);
-  Frame later = shrunk(first, 0.96, c.data(), 10);
+  const Frame later = shrunk_and_shaken(first, 0.96, 0.1, 6);
   std::mt19937_64 rng(6);
-  std::normal_distribution<double> noise(0, 0.1);
-  for (std::size_t i = 0; i < later.size(); ++i)
-    later.x[i] += noise(rng), later.y[i] += noise(rng), later.z[i] += noise(rng);
   std::vector<std::size_t> shuffle(first.size()), other(first.size());
   std::iota(shuffle.begin(), shuffle.end(), 0);
   std::iota(other.begin(), other.end(), 0);
@@ -654,12 +674,8 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
   // With --intersect, particles missing from the later frame (in another order) are left out of the fields,
   // the others stay in the first frame's order.
   options.intersect = true;
-  Frame fewer = reordered(later, other);
-  const std::size_t kept = fewer.size() - 100;
-  for (auto *column : {&fewer.x, &fewer.y, &fewer.z, &fewer.radius})
-    column->resize(kept);
-  fewer.id.resize(kept);
-  fewer.type.resize(kept);
+  const std::size_t kept = first.size() - 100;
+  const Frame fewer = without_last(reordered(later, other), 100);
   ParticleFields partial;
   run(reordered(first, shuffle), fewer, partial);
   std::vector<bool> present(first.size(), false);
@@ -683,6 +699,43 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
       EXPECT_NEAR(f->theta_deg[k], in_order.theta_deg[i], 1e-9);
       EXPECT_EQ(f->displacement[3 * k + 1], in_order.displacement[3 * i + 1]);
     }
+}
+
+TEST(Analysis, VectorAndOneByOnePairSumsAgree) {
+  // The pass over the pairs 4 at a time (AVX2) against the portable loop (SINTER_POST_SCALAR): a frame in
+  // the first frame's order, and one shuffled with particles missing (--intersect), so that the positions
+  // are looked up through the slots and absent ones left out. Distances are the same, only their sums are
+  // added in another order.
+  if (!avx2_enabled())
+    GTEST_SKIP() << "no AVX2 here";
+  const Frame first = lattice_frame(4000, 1.95, 1, 31);
+  const Frame later = shrunk_and_shaken(first, 0.97, 0.05, 9);
+  std::mt19937_64 rng(9);
+  std::vector<std::size_t> shuffle(first.size());
+  std::iota(shuffle.begin(), shuffle.end(), 0);
+  std::shuffle(shuffle.begin(), shuffle.end(), rng);
+  const std::size_t kept = first.size() - 400;
+  const Frame fewer = without_last(reordered(later, shuffle), 400);
+  AnalysisOptions options;
+  options.intersect = true;
+  const auto run = [&] {
+    Analysis a(first, options);
+    StepTimes times;
+    return std::array<FrameMetrics, 3>{a.analyse_first(first, nullptr, times),
+                                       a.analyse(later, nullptr, times), a.analyse(fewer, nullptr, times)};
+  };
+  const auto vector = run();
+  ::setenv("SINTER_POST_SCALAR", "1", 1);
+  const auto scalar = run();
+  ::unsetenv("SINTER_POST_SCALAR");
+  for (std::size_t f = 0; f < vector.size(); ++f) {
+    EXPECT_GT(vector[f].variance, 0) << f;
+    EXPECT_NEAR(vector[f].variance, scalar[f].variance, 1e-13 * scalar[f].variance) << f;
+    EXPECT_EQ(vector[f].coordination_mean, scalar[f].coordination_mean) << f;
+    EXPECT_EQ(vector[f].n, scalar[f].n) << f;
+  }
+  EXPECT_EQ(vector[2].n, kept);
+  EXPECT_NE(vector[1].variance, vector[2].variance);
 }
 
 // Equal, or both NaN.
