@@ -399,7 +399,7 @@ private:
   // that of any row of a query starting at cell c (which may end earlier, at the end of the grid's row).
   void find_window_highest(unsigned threads) {
     static_assert(kSplit[0] == 4, "the passes below make windows of 9 cells");
-    const std::vector<std::uint32_t> &start = bins_.start;
+    const UninitialisedVector<std::uint32_t> &start = bins_.start;
     const std::size_t cells = start.size() - 1;
     window_highest_.assign(cells + 2 * kSplit[0], 0); // zeros after the last cell
     for_each_range(cells, threads, [&](unsigned, std::size_t begin, std::size_t end) {
@@ -429,13 +429,27 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
   const std::size_t count = p.n;
   if (count == 0)
     return std::nullopt;
-  double hi[3] = {p.x[0], p.y[0], p.z[0]};
-  std::copy(hi, hi + 3, b.lo);
-  for (std::size_t k = 0; k < count; ++k) {
-    const double r[3] = {p.x[k], p.y[k], p.z[k]};
-    for (int d = 0; d < 3; ++d) {
-      b.lo[d] = r[d] < b.lo[d] ? r[d] : b.lo[d];
-      hi[d] = r[d] > hi[d] ? r[d] : hi[d];
+  threads = useful_threads(count, threads);
+  // The bounding box: of each thread's run of points, then of all.
+  std::vector<std::array<double, 6>> runs(threads); // lo and hi of each run
+  for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    std::array<double, 6> &box = runs[t];
+    box = {p.x[begin], p.y[begin], p.z[begin], p.x[begin], p.y[begin], p.z[begin]};
+    for (std::size_t k = begin; k < end; ++k) {
+      const double r[3] = {p.x[k], p.y[k], p.z[k]};
+      for (int d = 0; d < 3; ++d) {
+        box[d] = r[d] < box[d] ? r[d] : box[d];
+        box[3 + d] = r[d] > box[3 + d] ? r[d] : box[3 + d];
+      }
+    }
+  });
+  double hi[3];
+  for (int d = 0; d < 3; ++d) {
+    b.lo[d] = runs[0][d];
+    hi[d] = runs[0][3 + d];
+    for (const std::array<double, 6> &box : runs) {
+      b.lo[d] = std::min(b.lo[d], box[d]);
+      hi[d] = std::max(hi[d], box[3 + d]);
     }
   }
   double cells = 1;
@@ -450,8 +464,7 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
   if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
     return std::nullopt;
   const auto ncells = static_cast<std::size_t>(cells);
-  threads = useful_threads(count, threads);
-  std::vector<std::uint32_t> cell(count);
+  UninitialisedVector<std::uint32_t> cell(count);
   std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
   for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
     next[t].assign(ncells, 0);
@@ -461,14 +474,27 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
       ++next[t][cell[k]];
     }
   });
+  // The slots, cell by cell and within a cell thread by thread: each thread takes a run of cells, whose
+  // first slot follows the points of the runs before it.
   b.start.resize(ncells + 1);
-  std::uint32_t placed = 0;
-  for (std::size_t c = 0; c < ncells; ++c) {
-    b.start[c] = placed;
-    for (std::vector<std::uint32_t> &slots : next)
-      placed += std::exchange(slots[c], placed);
-  }
-  b.start[ncells] = placed;
+  std::vector<std::uint32_t> run_first(threads + 1, 0);
+  for_each_range(ncells, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    std::uint32_t points_in_run = 0;
+    for (std::size_t c = begin; c < end; ++c)
+      for (const std::vector<std::uint32_t> &slots : next)
+        points_in_run += slots[c];
+    run_first[t + 1] = points_in_run;
+  });
+  std::partial_sum(run_first.begin(), run_first.end(), run_first.begin());
+  for_each_range(ncells, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    std::uint32_t placed = run_first[t];
+    for (std::size_t c = begin; c < end; ++c) {
+      b.start[c] = placed;
+      for (std::vector<std::uint32_t> &slots : next)
+        placed += std::exchange(slots[c], placed);
+    }
+  });
+  b.start[ncells] = run_first[threads];
   b.point.resize(count);
   for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k)

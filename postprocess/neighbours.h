@@ -40,7 +40,7 @@ struct Binning {
   double lo[3] = {0, 0, 0};
   double inverse[3] = {0, 0, 0}; // cells per length
   std::ptrdiff_t dims[3] = {1, 1, 1};
-  std::vector<std::uint32_t> start;         // first slot of each cell, then the point count
+  UninitialisedVector<std::uint32_t> start; // first slot of each cell, then the point count
   UninitialisedVector<std::uint32_t> point; // the point in each slot
 
   // Empty when the points fill their bounding box too sparsely (more than 8 cells per point, e.g. with
