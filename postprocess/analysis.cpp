@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -640,7 +641,9 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
     const auto pair_sums = [&](const auto &slot, auto periodic, auto count) {
       const Box *pair_box = periodic ? box : nullptr;
 #if defined(__x86_64__)
-      if (!periodic && avx2_enabled())
+      // (The gathers take signed 32-bit indices.)
+      if (!periodic && avx2_enabled() &&
+          std::max(n, lists.particles()) <= static_cast<std::size_t>(INT32_MAX))
         return chunked_sum<PairSums>(
             lists.particles(), options_.threads, [&](std::size_t begin, std::size_t end) {
               return pair_sums_avx2(lists, reference_order_ ? nullptr : slot_.data(), kAbsent, points,
