@@ -280,7 +280,8 @@ inline void separation(const Box *box, const double *x, const double *y, const d
 
 } // namespace
 
-std::optional<std::int64_t> IdIndex::assign(const std::int64_t *ids, std::size_t n) {
+std::optional<std::int64_t> IdIndex::assign(const std::int64_t *ids, const std::uint32_t *position,
+                                            std::size_t n) {
   table_.clear();
   map_.clear();
   const auto [lowest, highest] = std::minmax_element(ids, ids + n);
@@ -293,10 +294,9 @@ std::optional<std::int64_t> IdIndex::assign(const std::int64_t *ids, std::size_t
     map_.reserve(n);
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const auto position = static_cast<std::uint32_t>(k);
     const bool fresh =
-        dense ? std::exchange(table_[static_cast<std::size_t>(ids[k] - lowest_)], position) == kAbsent
-              : map_.emplace(ids[k], position).second;
+        dense ? std::exchange(table_[static_cast<std::size_t>(ids[k] - lowest_)], position[k]) == kAbsent
+              : map_.emplace(ids[k], position[k]).second;
     if (!fresh)
       return ids[k];
   }
@@ -347,7 +347,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   // Left uninitialised by resize: the threads that fill them touch their pages first.
   file_ids_.resize(n);
   file_radius_.resize(n);
-  ref.id.resize(n);
+  UninitialisedVector<std::uint32_t> reference_index(n); // of each particle of the first frame
   // The positions with the padding that the search in their order reads.
   for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z}) {
     values->resize(n + kSortedPadding);
@@ -355,21 +355,29 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   }
   ref.radius.resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
+  // Equal spheres (the usual case) need no reads of their radii in the reference order.
+  const double radius0 = first.radius[0];
+  const bool equal_radii =
+      std::all_of(first.radius.begin(), first.radius.end(), [&](double r) { return r == radius0; });
   for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
       const std::uint32_t k = order_[r];
       file_ids_[r] = first.id[r];
       file_radius_[r] = first.radius[r];
-      ref.id[r] = first.id[k];
+      reference_index[k] = static_cast<std::uint32_t>(r);
       ref.x[r] = first.x[k];
       ref.y[r] = first.y[k];
       ref.z[r] = first.z[k];
-      ref.radius[r] = first.radius[k];
+      if (equal_radii)
+        ref.radius[r] = radius0;
+      else
+        ref.radius[r] = first.radius[k];
       if (!first.type.empty())
         ref.type[r] = first.type[k];
     }
   });
-  if (const auto duplicate = index_of_id_.assign(ref.id.data(), n))
+  // In the first frame's order: sequential when its ids are sorted, as LIGGGHTS writes them.
+  if (const auto duplicate = index_of_id_.assign(first.id.data(), reference_index.data(), n))
     throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
@@ -802,7 +810,7 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
     fields->id.resize(n);
     fields->type.resize(ref.type.empty() ? 0 : n);
     for (std::size_t k = 0; k < n; ++k) {
-      fields->id[k] = ref.id[gathered_[k]];
+      fields->id[k] = file_ids_[order_[gathered_[k]]];
       if (!ref.type.empty())
         fields->type[k] = ref.type[gathered_[k]];
     }

@@ -63,8 +63,8 @@ class IdIndex {
 public:
   static constexpr std::uint32_t kAbsent = UINT32_MAX;
 
-  // Indexes ids[k] -> k for k < n; returns an id that occurs twice, if any.
-  std::optional<std::int64_t> assign(const std::int64_t *ids, std::size_t n);
+  // Indexes ids[k] -> position[k] for k < n; returns an id that occurs twice, if any.
+  std::optional<std::int64_t> assign(const std::int64_t *ids, const std::uint32_t *position, std::size_t n);
   std::uint32_t find(std::int64_t id) const;
 
 private:
@@ -123,11 +123,10 @@ private:
   AnalysisOptions options_;
   // The first frame's particles in the order order_.
   struct Reference {
-    UninitialisedVector<std::int64_t> id;
     UninitialisedVector<double> x, y, z, radius; // x, y, z with kSortedPadding entries beyond size()
     UninitialisedVector<int> type;               // empty without a type column
     std::optional<Box> box;
-    std::size_t size() const { return id.size(); }
+    std::size_t size() const { return radius.size(); }
     Points points() const { return {x.data(), y.data(), z.data(), size()}; }
   };
 
