@@ -3,17 +3,18 @@
 # next to plain reading of the same file (cat FILE > /dev/null), for a synthetic 10^6-particle series.
 #
 #   bench/postprocess/run.sh [-b BUILD_DIR] [-n PARTICLES] [-f FRAMES] [-r REPETITIONS] [-w WORK_DIR] [-t THREADS]
-#                            [-o lattice|random|both]
+#                            [-o lattice|random|inserted|both|all]
 #
 # Defaults: build, 1000000 particles, 4 frames, 5 repetitions, work dir /tmp/sinter-post-bench, threads:
 # sinter-post's default (all cores), both orders. The series (LIGGGHTS-like columns id type x y z ix iy iz
 # vx vy vz fx fy fz radius, 6 significant digits, ~130 MB per frame; each frame shrunk by 1 % and
 # jittered) is written once by sinter-post-gen and kept, with the particles in lattice order (near ones
-# near in the file) or in a random order (as LIGGGHTS numbers particles inserted at random places, and
-# writes them with dump_modify sort id). Reports, per order, medians over the repetitions of sinter-post
-# --timing: the first frame (which also sets up the reference and finds its pairs) and the mean of the
-# later frames, the load average before and after, and the ratios of the goals, also over the whole
-# series. The file stays in the page cache, so `cat` measures memory bandwidth, not the disk.
+# near in the file), in a random order of the lines, or `inserted`: the random order of the positions
+# with the ids 1..N in file order (as LIGGGHTS numbers particles inserted at random places, and writes
+# them with dump_modify sort id). `both` (the default) is lattice and random, `all` adds inserted.
+# Reports, per order, medians over the repetitions of sinter-post --timing: the first frame (which also
+# sets up the reference and finds its pairs) and the mean of the later frames, the load average before
+# and after, and the ratios of the goals, also over the whole series. The file stays in the page cache, so `cat` measures memory bandwidth, not the disk.
 set -euo pipefail
 
 build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=() orders=(lattice random)
@@ -21,8 +22,9 @@ while getopts "b:n:f:r:w:t:o:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) particles=$OPTARG ;; f) frames=$OPTARG ;; r) reps=$OPTARG ;; w) work=$OPTARG ;;
     t) threads=(--threads "$OPTARG") ;;
-    o) [[ $OPTARG == both ]] && orders=(lattice random) || orders=("$OPTARG") ;;
-    *) sed -n '2,16s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    o) case $OPTARG in both) orders=(lattice random) ;; all) orders=(lattice random inserted) ;;
+         *) orders=("$OPTARG") ;; esac ;;
+    *) sed -n '2,18s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
   esac
 done
 post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
@@ -73,6 +75,7 @@ measure() { # ORDER
 }
 
 for order in "${orders[@]}"; do
-  [[ $order == lattice || $order == random ]] || { echo "run.sh: -o takes lattice, random or both, not '$order'" >&2; exit 2; }
+  [[ $order == lattice || $order == random || $order == inserted ]] ||
+    { echo "run.sh: -o takes lattice, random, inserted, both or all, not '$order'" >&2; exit 2; }
   measure "$order"
 done

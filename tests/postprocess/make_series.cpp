@@ -2,8 +2,10 @@
 //   sinter-post-gen N FRAMES FILE [SHRINK [ORDER]]
 // N particles of radius 1e-5 on a jittered simple-cubic lattice of spacing 1.96 radii (overlapping
 // neighbours), each frame shrunk about the origin by SHRINK (default 0.99) and jittered again. ORDER is
-// the order of the particles (and ids) in the file: `lattice` (default; x fastest) or `random` (one
-// random permutation for all frames, as LIGGGHTS numbers and sorts particles inserted at random places).
+// the order of the particles in the file, the same for all frames: `lattice` (default; x fastest),
+// `random` (a random permutation of the lines, ids with them) or `inserted` (that permutation of the
+// positions with the ids 1..N in file order: what LIGGGHTS writes with dump_modify sort id for particles
+// inserted at random places, as it numbers them in the order of insertion).
 #include "synthetic.h"
 
 #include <algorithm>
@@ -15,8 +17,8 @@
 
 int main(int argc, char **argv) {
   const std::string order = argc == 6 ? argv[5] : "lattice";
-  if (argc < 4 || argc > 6 || (order != "lattice" && order != "random")) {
-    std::fprintf(stderr, "usage: %s N FRAMES FILE [SHRINK [lattice|random]]\n", argv[0]);
+  if (argc < 4 || argc > 6 || (order != "lattice" && order != "random" && order != "inserted")) {
+    std::fprintf(stderr, "usage: %s N FRAMES FILE [SHRINK [lattice|random|inserted]]\n", argv[0]);
     return 2;
   }
   const auto n = std::stoul(argv[1]);
@@ -24,14 +26,14 @@ int main(int argc, char **argv) {
   const double shrink = argc >= 5 ? std::stod(argv[4]) : 0.99;
   const double radius = 1e-5, origin[3] = {0, 0, 0};
   sinter::Frame first = sinter::test::lattice_frame(n, 1.96 * radius, radius, 1);
-  if (order == "random") {
+  if (order != "lattice") {
     std::vector<std::size_t> permutation(n);
     std::iota(permutation.begin(), permutation.end(), 0);
     std::shuffle(permutation.begin(), permutation.end(), std::mt19937_64(3));
     const sinter::Frame lattice = first;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = permutation[k];
-      first.id[k] = lattice.id[i];
+      first.id[k] = order == "random" ? lattice.id[i] : static_cast<std::int64_t>(k + 1);
       first.x[k] = lattice.x[i];
       first.y[k] = lattice.y[i];
       first.z[k] = lattice.z[i];
