@@ -41,6 +41,8 @@ void Frame::resize(std::size_t n) {
   y.resize(n);
   z.resize(n);
   radius.resize(n);
+  if (!type.empty())
+    type.resize(n);
 }
 
 } // namespace sinter

@@ -45,6 +45,7 @@ struct Frame {
   bool unwrapped = true;
 
   std::size_t size() const { return id.size(); }
+  // n particles in every array; the types too, unless there are none.
   void resize(std::size_t n);
 };
 
