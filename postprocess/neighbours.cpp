@@ -146,9 +146,9 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   return cloud;
 }
 
-// Runs query(i, found) for every particle i on `threads` threads; a call leaves the particles j > i
-// paired with particle i at the front of `found` (a buffer of each thread) and returns their number.
-// Returns them as neighbour lists.
+// Runs query(i, found, room) for every particle i on `threads` threads; a call writes the particles
+// j > i paired with particle i to room(c), where it may write c entries (c its choice; `found` is a
+// buffer of each thread it may use), and returns their number. Returns them as neighbour lists.
 template <class Query>
 NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &query) {
   // Neighbours are written through a pointer into room made ahead, kRoom at a time: push_back would store
@@ -162,6 +162,11 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
     std::vector<std::uint32_t> found;
     UninitialisedVector<std::uint32_t> &part = parts[t];
     std::size_t used = 0;
+    const auto room = [&](std::size_t entries) {
+      if (used + entries > part.size())
+        part.resize(used + entries + kRoom);
+      return part.data() + used;
+    };
     const std::size_t probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end; ++i) {
       // Room for the neighbours of this thread (and for thread 0, whose part becomes the whole list,
@@ -169,18 +174,15 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
       // touched): saves the copies of a vector that grows by doubling.
       if (i == probe && probe > begin)
         part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
-      lists.first[i] = static_cast<std::uint32_t>(used);                     // within the part, shifted below
-      const std::size_t count = query(static_cast<std::uint32_t>(i), found); // may resize `found`
-      if (used + count > part.size())
-        part.resize(used + count + kRoom);
-      std::copy(found.data(), found.data() + count, part.data() + used);
-      used += count;
+      lists.first[i] = static_cast<std::uint32_t>(used); // within the part, shifted below
+      used += query(static_cast<std::uint32_t>(i), found, room);
       if (used >= UINT32_MAX)
         throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
     }
     part.resize(used);
   });
-  // The parts after the first appended to it, each thread moving its own part and shifting its offsets.
+  // The parts after the first appended to it: the threads copy equal shares of them (the fresh pages
+  // of the list are touched by all), each shifts the offsets of its own particles.
   std::vector<std::size_t> base(threads + 1, 0);
   for (unsigned t = 0; t < threads; ++t)
     base[t + 1] = base[t] + parts[t].size();
@@ -188,13 +190,18 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
     throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
   lists.neighbour = std::move(parts[0]);
   lists.neighbour.resize(base[threads]);
+  const std::size_t appended = base[threads] - base[1];
   for_each_range(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-    if (t == 0)
-      return;
-    std::copy(parts[t].begin(), parts[t].end(),
-              lists.neighbour.begin() + static_cast<std::ptrdiff_t>(base[t]));
-    parts[t] = {};
-    for (std::size_t i = begin; i < end; ++i)
+    const std::size_t share_begin = base[1] + appended * t / threads,
+                      share_end = base[1] + appended * (t + 1) / threads;
+    for (unsigned part = 1; part < threads; ++part) {
+      const std::size_t from = std::max(share_begin, base[part]), to = std::min(share_end, base[part + 1]);
+      if (from < to)
+        std::copy(parts[part].begin() + static_cast<std::ptrdiff_t>(from - base[part]),
+                  parts[part].begin() + static_cast<std::ptrdiff_t>(to - base[part]),
+                  lists.neighbour.begin() + static_cast<std::ptrdiff_t>(from));
+    }
+    for (std::size_t i = begin; i < end && t > 0; ++i)
       lists.first[i] += static_cast<std::uint32_t>(base[t]);
   });
   lists.first[n] = static_cast<std::uint32_t>(base[threads]);
@@ -352,11 +359,12 @@ public:
     return g;
   }
 
-  // Puts every particle j above `query` whose point lies within sqrt(radius2) of `q` at the front of
-  // `found`; returns their number. kSorted: for a grid made by sorted(), `query` being the particle at q.
-  template <bool kSorted>
+  // Writes every particle j above `query` whose point lies within sqrt(radius2) of `q` to room(c), which
+  // takes c entries (the candidates and 3); returns their number. kSorted: for a grid made by sorted(),
+  // `query` being the particle at q.
+  template <bool kSorted, class Room>
   std::size_t find(const double *q, std::uint32_t query, double radius2, NearKernel near,
-                   std::vector<std::uint32_t> &found) const {
+                   const Room &room) const {
     constexpr int kRows = (2 * kSplit[1] + 1) * (2 * kSplit[2] + 1);
     std::ptrdiff_t cell[3], first[3], last[3];
     for (int d = 0; d < 3; ++d) {
@@ -389,9 +397,7 @@ public:
         candidates += row_end - row_begin;
         ++rows;
       }
-    if (found.size() < candidates + 3)
-      found.resize(2 * candidates + 3);
-    return near(points_, q, query, radius2, begin, end, rows, found.data());
+    return near(points_, q, query, radius2, begin, end, rows, room(candidates + 3));
   }
 
 private:
@@ -517,10 +523,11 @@ NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, doubl
                            std::to_string(points.n));
   const Grid grid = Grid::sorted(points, std::move(cells));
   const double radius2 = cutoff * cutoff;
-  return collect_neighbours(points.n, threads, [&, near = near_kernel<true>()](std::uint32_t i, auto &found) {
-    const double q[3] = {points.x[i], points.y[i], points.z[i]};
-    return grid.find<true>(q, i, radius2, near, found);
-  });
+  return collect_neighbours(points.n, threads,
+                            [&, near = near_kernel<true>()](std::uint32_t i, auto &, auto &room) {
+                              const double q[3] = {points.x[i], points.y[i], points.z[i]};
+                              return grid.find<true>(q, i, radius2, near, room);
+                            });
 }
 
 NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads) {
@@ -532,17 +539,19 @@ NeighbourLists find_neighbours(const Points &points, const Box *box, double cuto
   const double radius2 = cutoff * cutoff;
   if (const std::optional<Grid> grid = Grid::make(cloud, cutoff, threads))
     return collect_neighbours(points.n, threads,
-                              [&, near = near_kernel<false>()](std::uint32_t i, auto &found) {
-                                return grid->find<false>(cloud.point(i).data(), i, radius2, near, found);
+                              [&, near = near_kernel<false>()](std::uint32_t i, auto &, auto &room) {
+                                return grid->find<false>(cloud.point(i).data(), i, radius2, near, room);
                               });
   const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32));
   const nanoflann::SearchParams params(32, 0, false);
-  return collect_neighbours(points.n, threads, [&](std::uint32_t i, std::vector<std::uint32_t> &found) {
-    found.clear();
-    PairCollector collector(cloud, radius2, i, found);
-    tree.findNeighbors(collector, cloud.point(i).data(), params);
-    return found.size();
-  });
+  return collect_neighbours(points.n, threads,
+                            [&](std::uint32_t i, std::vector<std::uint32_t> &found, auto &room) {
+                              found.clear();
+                              PairCollector collector(cloud, radius2, i, found);
+                              tree.findNeighbors(collector, cloud.point(i).data(), params);
+                              std::copy(found.begin(), found.end(), room(found.size()));
+                              return found.size();
+                            });
 }
 
 } // namespace sinter
