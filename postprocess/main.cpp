@@ -27,7 +27,8 @@ const char *const kDescription = R"(Agglomeration measures of a sintering DEM ru
 
 DUMP files: LIGGGHTS `dump custom` text (one or many frames per file, gzip too) or `dump custom/vtk`
 files (.vtk, .vtp, .vtu; the step is taken from the file name), given in step order. Columns by name:
-id; xu yu zu, or x y z (unwrapped with ix iy iz along periodic axes); radius or diameter; type (optional).
+id; xu yu zu, or x y z (unwrapped with ix iy iz along periodic axes); radius or diameter; type (optional,
+read from the first frame for the --vtk fields; other columns are skipped).
 
 The first frame is the reference. CSV columns (one row per frame):
   step,time,n,densification,variance,theta_mean_deg,coordination_mean
