@@ -349,10 +349,8 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   file_radius_.resize(n);
   UninitialisedVector<std::uint32_t> reference_index(n); // of each particle of the first frame
   // The positions with the padding that the search in their order reads.
-  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z}) {
-    values->resize(n + kSortedPadding);
-    std::fill_n(values->begin() + static_cast<std::ptrdiff_t>(n), kSortedPadding, 0.0);
-  }
+  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z})
+    resize_padded(*values, n);
   ref.radius.resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
   // Equal spheres (the usual case) need no reads of their radii in the reference order.

@@ -146,6 +146,16 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   return cloud;
 }
 
+// The lists index particles and pairs with 32 bits: InputError beyond.
+void check_particle_count(std::size_t particles) {
+  if (particles >= UINT32_MAX)
+    throw InputError("too many particles for the neighbour search: " + std::to_string(particles));
+}
+void check_pair_count(std::size_t pairs) {
+  if (pairs >= UINT32_MAX)
+    throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
+}
+
 // Runs query(i, found, room) for every particle i on `threads` threads; a call writes the particles
 // j > i paired with particle i to room(c), where it may write c entries (c its choice; `found` is a
 // buffer of each thread it may use), and returns their number. Returns them as neighbour lists.
@@ -176,8 +186,7 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
         part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
       lists.first[i] = static_cast<std::uint32_t>(used); // within the part, shifted below
       used += query(static_cast<std::uint32_t>(i), found, room);
-      if (used >= UINT32_MAX)
-        throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
+      check_pair_count(used);
     }
     part.resize(used);
   });
@@ -186,8 +195,7 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
   std::vector<std::size_t> base(threads + 1, 0);
   for (unsigned t = 0; t < threads; ++t)
     base[t + 1] = base[t] + parts[t].size();
-  if (base[threads] >= UINT32_MAX)
-    throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
+  check_pair_count(base[threads]);
   lists.neighbour = std::move(parts[0]);
   lists.neighbour.resize(base[threads]);
   const std::size_t appended = base[threads] - base[1];
@@ -313,13 +321,16 @@ public:
   Grid(Grid &&) = default;
   Grid &operator=(Grid &&) = default;
 
-  static constexpr double edge(double cutoff, int d) { return cutoff / kSplit[d]; }
+  // The points binned into the grid's cells, edges cutoff / kSplit[d] (see search_cells).
+  static std::optional<Binning> bin(const Points &points, double cutoff, unsigned threads) {
+    const double edges[3] = {cutoff / kSplit[0], cutoff / kSplit[1], cutoff / kSplit[2]};
+    return Binning::make(points, edges, threads);
+  }
 
   // Empty when the points fill their bounding box too sparsely for a grid (far outliers): then the
   // kd-tree is the better search.
   static std::optional<Grid> make(const Cloud &cloud, double cutoff, unsigned threads) {
-    const double edges[3] = {edge(cutoff, 0), edge(cutoff, 1), edge(cutoff, 2)};
-    std::optional<Binning> bins = Binning::make(cloud.points, edges, threads);
+    std::optional<Binning> bins = bin(cloud.points, cutoff, threads);
     if (!bins)
       return std::nullopt;
     Grid g;
@@ -328,12 +339,9 @@ public:
     const std::size_t count = p.n;
     // Left uninitialised (their pages are first touched by the threads that fill them), but for the
     // kSortedPadding more read by near_avx2 beyond the last range.
-    for (UninitialisedVector<double> *coordinate : {&g.x_, &g.y_, &g.z_}) {
-      coordinate->resize(count + kSortedPadding);
-      std::fill_n(coordinate->begin() + static_cast<std::ptrdiff_t>(count), kSortedPadding, 0.0);
-    }
-    g.owner_.resize(count + kSortedPadding);
-    std::fill_n(g.owner_.begin() + static_cast<std::ptrdiff_t>(count), kSortedPadding, 0u);
+    for (UninitialisedVector<double> *coordinate : {&g.x_, &g.y_, &g.z_})
+      resize_padded(*coordinate, count);
+    resize_padded(g.owner_, count);
     threads = useful_threads(count, threads);
     for_each_range(count, threads, [&](unsigned, std::size_t begin, std::size_t end) {
       for (std::size_t slot = begin; slot < end; ++slot) {
@@ -510,10 +518,8 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
 }
 
 std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads) {
-  if (points.n >= UINT32_MAX)
-    throw InputError("too many particles for the neighbour search: " + std::to_string(points.n));
-  const double edges[3] = {Grid::edge(cutoff, 0), Grid::edge(cutoff, 1), Grid::edge(cutoff, 2)};
-  return Binning::make(points, edges, threads);
+  check_particle_count(points.n);
+  return Grid::bin(points, cutoff, threads);
 }
 
 NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, double cutoff, unsigned threads) {
@@ -533,8 +539,7 @@ NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, doubl
 NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads) {
   if (points.n == 0)
     return {};
-  if (points.n >= UINT32_MAX)
-    throw InputError("too many particles for the neighbour search: " + std::to_string(points.n));
+  check_particle_count(points.n);
   const Cloud cloud = make_cloud(points, box, cutoff);
   const double radius2 = cutoff * cutoff;
   if (const std::optional<Grid> grid = Grid::make(cloud, cutoff, threads))

@@ -64,6 +64,13 @@ std::optional<Binning> search_cells(const Points &points, double cutoff, unsigne
 // How many entries beyond the last point find_sorted_neighbours reads (and ignores) in each point array.
 inline constexpr std::size_t kSortedPadding = 3;
 
+// Makes `values` n entries long and kSortedPadding more, those set to zero; the n are left as resize
+// leaves them (uninitialised in an UninitialisedVector, for the threads that fill them).
+template <class Vector> void resize_padded(Vector &values, std::size_t n) {
+  values.resize(n + kSortedPadding);
+  std::fill_n(values.begin() + static_cast<std::ptrdiff_t>(n), kSortedPadding, typename Vector::value_type{});
+}
+
 // find_neighbours(points, nullptr, cutoff, threads), the same lists, for points in the order of
 // `cells` = search_cells(original, cutoff, ...) (point k is the original point cells.point[k], which is
 // not read and may be gone), without binning or copying them again. Each point array must be readable
