@@ -2,6 +2,7 @@
 
 #include "byte_words.h"
 #include "cpu.h"
+#include "parallel.h"
 #include "parse_number.h"
 #include "token_index.h"
 
@@ -10,10 +11,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <exception>
 #include <future>
 #include <string>
-#include <thread>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -574,31 +573,18 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
       counts.push_back(promise.get_future().share());
     std::vector<std::size_t> parsed(parts, 0);
     std::vector<const char *> end(parts);
-    std::vector<std::exception_ptr> errors(parts);
-    const auto work = [&](std::size_t part) {
-      try {
-        std::size_t before = 0; // lines of the earlier parts
-        if (part > 0) {
-          counted[part - 1].set_value(count_lines(start[part - 1], start[part]));
-          for (std::size_t k = 0; k < part; ++k)
-            before += counts[k].get();
-        }
-        end[part] = before < rows ? parser.parse(start[part], start[part + 1], rows - before, i + before,
-                                                 first_number + before, parsed[part])
-                                  : start[part];
-      } catch (...) {
-        errors[part] = std::current_exception();
+    // The first bad line wins: run_on_threads rethrows the error of the earliest part.
+    run_on_threads(static_cast<unsigned>(parts), [&](unsigned part) {
+      std::size_t before = 0; // lines of the earlier parts
+      if (part > 0) {
+        counted[part - 1].set_value(count_lines(start[part - 1], start[part]));
+        for (std::size_t k = 0; k < part; ++k)
+          before += counts[k].get();
       }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t part = 1; part < parts; ++part)
-      pool.emplace_back(work, part);
-    work(0);
-    for (auto &thread : pool)
-      thread.join();
-    for (const auto &error : errors) // the first bad line wins
-      if (error)
-        std::rethrow_exception(error);
+      end[part] = before < rows ? parser.parse(start[part], start[part + 1], rows - before, i + before,
+                                               first_number + before, parsed[part])
+                                : start[part];
+    });
     std::size_t count = 0;
     const char *stop = first;
     for (std::size_t part = 0; part < parts; ++part)

@@ -9,9 +9,17 @@
 
 namespace sinter {
 
-// Runs work(t) for t = 0 .. threads - 1 concurrently, work(0) on the calling thread; rethrows the first
-// exception of any of them once all have ended.
+// Runs work(t) for t = 0 .. threads - 1 concurrently, each on a thread of its own when there are several
+// (the calling thread waits); rethrows the first exception of any of them once all have ended.
+// The calling thread does no work of its own: the shared state of the work (a search grid, a parser) lives
+// in its stack frames, and its stack writes, landing in the same cache line by the chance of where the
+// stack starts, made the other threads miss on every read (the 2-thread neighbour search of 10^6
+// particles took 0.032, 0.055 or 0.095 s depending on the run).
 template <class Work> void run_on_threads(unsigned threads, const Work &work) {
+  if (threads <= 1) {
+    work(0u);
+    return;
+  }
   std::vector<std::exception_ptr> errors(threads);
   const auto run = [&](unsigned t) {
     try {
@@ -22,14 +30,13 @@ template <class Work> void run_on_threads(unsigned threads, const Work &work) {
   };
   std::vector<std::thread> pool;
   try {
-    for (unsigned t = 1; t < threads; ++t)
+    for (unsigned t = 0; t < threads; ++t)
       pool.emplace_back(run, t);
   } catch (...) { // a thread that could not start: the started ones end before the error goes on
     for (auto &thread : pool)
       thread.join();
     throw;
   }
-  run(0);
   for (auto &thread : pool)
     thread.join();
   for (const std::exception_ptr &error : errors)
