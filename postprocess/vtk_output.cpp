@@ -5,6 +5,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -15,6 +16,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 
 namespace sinter {
 
@@ -42,15 +44,25 @@ VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(d
 void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields &f) {
   const auto n = static_cast<vtkIdType>(f.id.size());
   vtkNew<vtkPolyData> data;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> vertices;
-  vertices->AllocateExact(n, n);
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(n);
+  double *xyz = coordinates->GetPointer(0);
   for (vtkIdType k = 0; k < n; ++k) {
-    points->SetPoint(k, f.x[k], f.y[k], f.z[k]);
-    vertices->InsertNextCell(1, &k);
+    xyz[3 * k] = f.x[k];
+    xyz[3 * k + 1] = f.y[k];
+    xyz[3 * k + 2] = f.z[k];
   }
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  // One vertex cell per point (point k is cell k): offsets 0 .. n, connectivity 0 .. n - 1.
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfTuples(n + 1);
+  std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, vtkIdType{0});
+  connectivity->SetNumberOfTuples(n);
+  std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, vtkIdType{0});
+  vtkNew<vtkCellArray> vertices;
+  vertices->SetData(offsets, connectivity);
   data->SetPoints(points);
   data->SetVerts(vertices);
   add_array<vtkTypeInt64Array>(data, "id", f.id);
@@ -69,6 +81,7 @@ void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields
   writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToLZ4();
+  writer->EncodeAppendedDataOff(); // raw bytes, not base64: a third smaller, and much faster to write
   if (writer->Write() != 1)
     throw InputError(directory_ + "/" + name + ": cannot write");
   written_.emplace_back(time, name);
