@@ -821,7 +821,7 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
   return m;
 }
 
-void Analysis::in_first_frame_order(ParticleFields &fields) const {
+void Analysis::in_first_frame_order(ParticleFields &fields) {
   if (identity_order_)
     return;
   // The gathered index of each analysed particle, in the first frame's order.
@@ -831,22 +831,28 @@ void Analysis::in_first_frame_order(ParticleFields &fields) const {
   for (const std::uint32_t k : at)
     if (k != kAbsent)
       gathered_index.push_back(k);
-  const auto reorder = [&](auto &values, std::size_t components) {
+  // Each field gathered into the scratch vector, which then takes the field's old storage: after the
+  // first frame no field needs fresh memory.
+  const auto reorder = [&](auto &values, auto &scratch, std::size_t components) {
     if (values.empty())
       return;
-    auto in_order = values;
-    for (std::size_t m = 0; m < gathered_index.size(); ++m)
-      for (std::size_t c = 0; c < components; ++c)
-        in_order[components * m + c] = values[components * gathered_index[m] + c];
-    values = std::move(in_order);
+    scratch.resize(values.size());
+    for_each_range(gathered_index.size(), useful_threads(gathered_index.size(), options_.threads),
+                   [&](unsigned, std::size_t begin, std::size_t end) {
+                     for (std::size_t m = begin; m < end; ++m)
+                       for (std::size_t c = 0; c < components; ++c)
+                         scratch[components * m + c] = values[components * gathered_index[m] + c];
+                   });
+    values.swap(scratch);
   };
-  reorder(fields.id, 1);
-  reorder(fields.type, 1);
+  FieldScratch &s = field_scratch_;
+  reorder(fields.id, s.id, 1);
+  reorder(fields.type, s.integer, 1);
+  reorder(fields.coordination, s.integer, 1);
   for (std::vector<double> *values :
        {&fields.x, &fields.y, &fields.z, &fields.radius, &fields.theta_deg, &fields.distance_change})
-    reorder(*values, 1);
-  reorder(fields.coordination, 1);
-  reorder(fields.displacement, 3);
+    reorder(*values, s.real, 1);
+  reorder(fields.displacement, s.vector, 3);
 }
 
 } // namespace sinter

@@ -116,7 +116,7 @@ private:
   const NeighbourLists &candidates(const Frame &frame, const Points &points, const Box *box,
                                    const Gyration &now, double contact_range);
   // Puts per-particle fields, computed in the gathered order, into that of the first frame.
-  void in_first_frame_order(ParticleFields &fields) const;
+  void in_first_frame_order(ParticleFields &fields);
   // `now`: the gyration of the points (read for VolumeMethod::Gyration).
   double volume(const Frame &frame, const Points &points, const Gyration &now) const;
 
@@ -153,6 +153,14 @@ private:
   UninitialisedVector<double> gx_, gy_, gz_, gr_; // storage, unless the frame's own arrays serve
   Points current_; // the gathered positions (the frame's own when it is in the order of the reference)
   const double *radius_ = nullptr; // and radii
+
+  // Storage that in_first_frame_order swaps with the fields' own, kept from frame to frame.
+  struct FieldScratch {
+    std::vector<std::int64_t> id;
+    std::vector<int> integer;
+    std::vector<double> real, vector;
+  };
+  FieldScratch field_scratch_;
 
   ContactCandidates candidates_;
   std::size_t neighbour_searches_ = 0;
