@@ -781,9 +781,9 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
   if (!contacts_with_variance) {
     Stopwatch watch(times.coordination);
     const NeighbourLists &lists = *contact_lists;
-    // One thread with per-particle fields: a contact adds to two of them.
-    const unsigned threads = fields != nullptr ? 1 : options_.threads;
-    contacts = chunked_sum<std::size_t>(lists.particles(), threads, [&](std::size_t begin, std::size_t end) {
+    // The contacts of the candidates of particles [begin, end), each also counted for both particles in
+    // `per_particle` when it is not null.
+    const auto count_contacts = [&](std::size_t begin, std::size_t end, int *per_particle) {
       std::size_t part = 0;
       for (std::size_t i = begin; i < end; ++i)
         for (std::uint32_t k = lists.first[i]; k < lists.first[i + 1]; ++k) {
@@ -793,13 +793,36 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
           // Counted without a branch: about half of the candidates touch, in no predictable pattern.
           const int contact = overlapping(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], radius_[i], radius_[j]);
           part += static_cast<std::size_t>(contact);
-          if (fields != nullptr) {
-            fields->coordination[i] += contact;
-            fields->coordination[j] += contact;
+          if (per_particle != nullptr) {
+            per_particle[i] += contact;
+            per_particle[j] += contact;
           }
         }
       return part;
-    });
+    };
+    if (fields == nullptr) {
+      contacts = chunked_sum<std::size_t>(
+          lists.particles(), options_.threads,
+          [&](std::size_t begin, std::size_t end) { return count_contacts(begin, end, nullptr); });
+    } else {
+      // A contact adds to two particles, whose rows may be another thread's: each thread counts into
+      // its own array (the first into the field), added afterwards; integers, so the same on any
+      // number of threads.
+      const unsigned threads = useful_threads(lists.particles(), options_.threads);
+      std::vector<std::vector<int>> counts(threads);
+      std::vector<std::size_t> found(threads, 0);
+      for_each_range(lists.particles(), threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+        if (t > 0)
+          counts[t].assign(n, 0);
+        found[t] = count_contacts(begin, end, t > 0 ? counts[t].data() : fields->coordination.data());
+      });
+      for_each_range(n, useful_threads(n, threads), [&](unsigned, std::size_t begin, std::size_t end) {
+        for (unsigned t = 1; t < threads; ++t)
+          for (std::size_t k = begin; k < end; ++k)
+            fields->coordination[k] += counts[t][k];
+      });
+      contacts = std::accumulate(found.begin(), found.end(), std::size_t{0});
+    }
   }
   m.coordination_mean = n > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(n) : kNaN;
 
@@ -833,7 +856,7 @@ void Analysis::in_first_frame_order(ParticleFields &fields) {
       gathered_index.push_back(k);
   // Each field gathered into the scratch vector, which then takes the field's old storage: after the
   // first frame no field needs fresh memory.
-  const auto reorder = [&](auto &values, auto &scratch, std::size_t components) {
+  const auto reorder = [&](auto &values, auto &scratch, auto components) {
     if (values.empty())
       return;
     scratch.resize(values.size());
@@ -846,13 +869,14 @@ void Analysis::in_first_frame_order(ParticleFields &fields) {
     values.swap(scratch);
   };
   FieldScratch &s = field_scratch_;
-  reorder(fields.id, s.id, 1);
-  reorder(fields.type, s.integer, 1);
-  reorder(fields.coordination, s.integer, 1);
+  const std::integral_constant<std::size_t, 1> scalar;
+  reorder(fields.id, s.id, scalar);
+  reorder(fields.type, s.integer, scalar);
+  reorder(fields.coordination, s.integer, scalar);
   for (std::vector<double> *values :
        {&fields.x, &fields.y, &fields.z, &fields.radius, &fields.theta_deg, &fields.distance_change})
-    reorder(*values, s.real, 1);
-  reorder(fields.displacement, s.vector, 3);
+    reorder(*values, s.real, scalar);
+  reorder(fields.displacement, s.vector, std::integral_constant<std::size_t, 3>{});
 }
 
 } // namespace sinter
