@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -594,6 +595,59 @@ Frame shrunk_and_shaken(const Frame &f, double factor, double sigma, unsigned se
   for (std::size_t i = 0; i < g.size(); ++i)
     g.x[i] += noise(rng), g.y[i] += noise(rng), g.z[i] += noise(rng);
   return g;
+}
+
+TEST(Analysis, PerParticleFieldsDoNotDependOnTheNumberOfThreads) {
+  // 80000 particles, enough for two threads in every pass of the fields: the first frame, a shrink (its
+  // contacts counted over the reference neighbours) and a shake that needs a search for contacts. The
+  // fields are the same, bit for bit, on 1, 2 and 3 threads; the coordination of a sample of particles is
+  // counted again by brute force from the fields' own positions and radii.
+  const Frame first = lattice_frame(80000, 1.9, 1, 23);
+  const Frame frames[] = {first, shrunk_and_shaken(first, 0.97, 0.01, 3),
+                          shrunk_and_shaken(first, 0.98, 0.5, 4)};
+  const auto same_bits = [](const auto &a, const auto &b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+  };
+  std::vector<std::vector<ParticleFields>> by_threads;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    AnalysisOptions options;
+    options.threads = threads;
+    options.particle_fields = true;
+    Analysis a(first, options);
+    std::vector<ParticleFields> fields(std::size(frames));
+    StepTimes times;
+    for (std::size_t k = 0; k < std::size(frames); ++k) {
+      const FrameMetrics m =
+          k == 0 ? a.analyse_first(frames[k], &fields[k], times) : a.analyse(frames[k], &fields[k], times);
+      const std::vector<int> &c = fields[k].coordination;
+      EXPECT_EQ(std::accumulate(c.begin(), c.end(), 0.0) / static_cast<double>(c.size()), m.coordination_mean)
+          << "frame " << k;
+    }
+    EXPECT_EQ(a.neighbour_searches(), 1u);
+    by_threads.push_back(std::move(fields));
+  }
+  for (std::size_t k = 0; k < std::size(frames); ++k) {
+    const ParticleFields &f = by_threads[0][k];
+    for (const std::vector<ParticleFields> &other : by_threads) {
+      const ParticleFields &g = other[k];
+      EXPECT_TRUE(same_bits(f.id, g.id) && same_bits(f.coordination, g.coordination) && same_bits(f.x, g.x) &&
+                  same_bits(f.displacement, g.displacement) && same_bits(f.theta_deg, g.theta_deg) &&
+                  same_bits(f.distance_change, g.distance_change))
+          << "frame " << k;
+    }
+    int touching = 0;
+    for (std::size_t i = 0; i < f.x.size(); i += 397) {
+      int contacts = 0;
+      for (std::size_t j = 0; j < f.x.size(); ++j) {
+        const double d[3] = {f.x[j] - f.x[i], f.y[j] - f.y[i], f.z[j] - f.z[i]};
+        const double reach = f.radius[i] + f.radius[j];
+        contacts += j != i && d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach;
+      }
+      EXPECT_EQ(f.coordination[i], contacts) << "frame " << k << ", particle " << i;
+      touching += contacts;
+    }
+    EXPECT_GT(touching, 0) << "frame " << k;
+  }
 }
 
 // `f` without its last `count` particles.
