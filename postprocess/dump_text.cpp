@@ -317,11 +317,28 @@ private:
   // says into rows `row`, `row` + 1, ...; false at the first bad one.
   bool read_column(const Field &f, const char *first, const std::uint32_t *starts, const char *limit,
                    std::size_t row, std::size_t lines) const {
-    if (f.kind == Field::Positive)
+    switch (f.kind) {
+    case Field::Skip:
+      break;
+    case Field::Id:
+      return read_values<Field::Id>(f, first, starts, limit, row, lines);
+    case Field::Int:
+      return read_values<Field::Int>(f, first, starts, limit, row, lines);
+    case Field::Real:
+      return read_values<Field::Real>(f, first, starts, limit, row, lines);
+    case Field::Positive:
       return read_repeating_column(f, first, starts, limit, row, lines);
+    }
+    return false;
+  }
+
+  // read_column for fields of kind kKind: one tight loop, the value read inline.
+  template <Field::Kind kKind>
+  bool read_values(const Field &f, const char *first, const std::uint32_t *starts, const char *limit,
+                   std::size_t row, std::size_t lines) const {
     const std::uint32_t *start = starts + f.column;
     for (std::size_t k = 0; k < lines; ++k, start += columns_)
-      if (read_value(f, first + *start, limit, row + k) == nullptr)
+      if (read_value_of<kKind>(f, first + *start, limit, row + k) == nullptr)
         return false;
     return true;
   }
@@ -341,7 +358,7 @@ private:
         f.real[row + k] = f.real[row + k - 1];
         continue;
       }
-      if (read_value(f, token, limit, row + k) == nullptr)
+      if (read_value_of<Field::Positive>(f, token, limit, row + k) == nullptr)
         return false;
       last_text = text;
     }
@@ -358,22 +375,34 @@ private:
   // Reads the value of field `f` (not Skip) at `token` into row `row`. Returns the end of the field, or
   // nullptr when the field is not a valid value.
   static const char *read_value(const Field &f, const char *token, const char *limit, std::size_t row) {
-    const char *p = nullptr;
     switch (f.kind) {
     case Field::Skip:
       break;
     case Field::Id:
-      p = scan_integer(token, f.id[row]);
-      break;
+      return read_value_of<Field::Id>(f, token, limit, row);
     case Field::Int:
-      p = scan_integer(token, f.integer[row]);
-      break;
+      return read_value_of<Field::Int>(f, token, limit, row);
     case Field::Real:
+      return read_value_of<Field::Real>(f, token, limit, row);
     case Field::Positive:
+      return read_value_of<Field::Positive>(f, token, limit, row);
+    }
+    return nullptr;
+  }
+
+  // read_value for a field of kind kKind.
+  template <Field::Kind kKind>
+  [[gnu::always_inline]] static const char *read_value_of(const Field &f, const char *token,
+                                                          const char *limit, std::size_t row) {
+    const char *p = nullptr;
+    if constexpr (kKind == Field::Id) {
+      p = scan_integer(token, f.id[row]);
+    } else if constexpr (kKind == Field::Int) {
+      p = scan_integer(token, f.integer[row]);
+    } else {
       p = scan_double(token, limit, f.real[row]);
-      if (p != nullptr && f.kind == Field::Positive && !(f.real[row] > 0))
+      if (kKind == Field::Positive && p != nullptr && !(f.real[row] > 0))
         return nullptr;
-      break;
     }
     return p != nullptr && at_field_end(p) ? p : nullptr;
   }
