@@ -62,7 +62,9 @@ vtkDataArray *scalar_array(vtkPointSet *data, const char *name, const std::strin
 
 bool is_vtk_file(const std::string &path) {
   const std::string e = extension(path);
-  return e == ".vtk" || e == ".vtp" || e == ".vtu";
+  // .vtr, .vts and .vti are read too, to be refused as data sets without particles (LIGGGHTS writes
+  // its box as a .vtr or .vtk rectilinear grid).
+  return e == ".vtk" || e == ".vtp" || e == ".vtu" || e == ".vtr" || e == ".vts" || e == ".vti";
 }
 
 void read_vtk_frame(const std::string &path, Frame &frame) {
@@ -75,6 +77,10 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     vtkNew<vtkGenericDataObjectReader> reader;
     reader->AddObserver(vtkCommand::ErrorEvent, errors);
     reader->SetFileName(path.c_str());
+    // Every SCALARS, VECTORS and FIELD section, not only the first of each kind (the default).
+    reader->ReadAllScalarsOn();
+    reader->ReadAllVectorsOn();
+    reader->ReadAllFieldsOn();
     reader->Update();
     output = reader->GetOutput();
   } else {

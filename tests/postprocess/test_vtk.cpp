@@ -83,6 +83,29 @@ TEST(VtkReader, AgreesWithTheTextReaderOnTheSameFrames) {
   expect_same_particles(v, text, 1e-15);
 }
 
+TEST(VtkReader, ReadsEverySectionOfALegacyFile) {
+  // Legacy files may hold each point array in a SCALARS section of its own (VTK reads only the first
+  // of each kind unless told otherwise); the arrays in either order, and a FIELD section after them.
+  const auto dir = scratch_dir();
+  const std::string points = "# vtk DataFile Version 2.0\nsections\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                             "0 0 0\n1.5 0 0\n0 2 0\nPOINT_DATA 3\n";
+  const std::string ids = "SCALARS id int 1\nLOOKUP_TABLE default\n7 8 9\n";
+  const std::string radii = "SCALARS radius float 1\nLOOKUP_TABLE default\n0.5 0.75 1\n";
+  const std::string types = "FIELD FieldData 1\ntype 1 3 int\n2 1 2\n";
+  int k = 0;
+  for (const std::string &body : {ids + radii + types, radii + ids + types}) {
+    const std::string path = (dir / ("sections_" + std::to_string(10 + k++) + ".vtk")).string();
+    write_file(path, points + body);
+    Frame v;
+    read_vtk_frame(path, v);
+    EXPECT_EQ(v.id, (std::vector<std::int64_t>{7, 8, 9})) << path;
+    EXPECT_EQ(v.radius, (std::vector<double>{0.5, 0.75, 1})) << path;
+    EXPECT_EQ(v.type, (std::vector<int>{2, 1, 2})) << path;
+    EXPECT_EQ(v.x, (std::vector<double>{0, 1.5, 0})) << path;
+    EXPECT_EQ(v.y, (std::vector<double>{0, 0, 2})) << path;
+  }
+}
+
 TEST(VtkReader, ErrorsNameTheFile) {
   const auto dir = scratch_dir();
   auto vtk_error = [](const std::string &path) {
@@ -111,6 +134,20 @@ TEST(VtkReader, ErrorsNameTheFile) {
   EXPECT_EQ(
       vtk_error(box),
       box + ": not a VTK point data set (vtkRectilinearGrid); LIGGGHTS bounding-box files are not frames");
+  // The same grid as an XML .vtr file, as LIGGGHTS' custom/vtk writes it for XML frames.
+  const std::string xml_box = (dir / "run_boundingBox_1500.vtr").string();
+  write_file(xml_box,
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"0.1\">\n"
+             "<RectilinearGrid WholeExtent=\"0 1 0 1 0 1\"><Piece Extent=\"0 1 0 1 0 1\"><Coordinates>\n"
+             "<DataArray type=\"Float32\" format=\"ascii\">0 1</DataArray>\n"
+             "<DataArray type=\"Float32\" format=\"ascii\">0 1</DataArray>\n"
+             "<DataArray type=\"Float32\" format=\"ascii\">0 1</DataArray>\n"
+             "</Coordinates></Piece></RectilinearGrid>\n</VTKFile>\n");
+  EXPECT_TRUE(is_vtk_file(xml_box));
+  EXPECT_EQ(
+      vtk_error(xml_box),
+      xml_box +
+          ": not a VTK point data set (vtkRectilinearGrid); LIGGGHTS bounding-box files are not frames");
 }
 
 TEST(RealLiggghts, TextDumpCoordinationEqualsLiggghtsContactAtom) {
