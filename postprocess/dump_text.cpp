@@ -70,6 +70,28 @@ constexpr std::string_view kItem = "ITEM:";
 
 bool is_item(std::string_view line) { return line.substr(0, kItem.size()) == kItem; }
 
+// Whether the header of an ITEM: line (after "ITEM:", trimmed) names a section of a frame.
+bool is_atoms_header(std::string_view header) {
+  return header.substr(0, 5) == "ATOMS" && (header.size() == 5 || is_space(header[5]));
+}
+bool is_box_header(std::string_view header) {
+  return header == "BOX BOUNDS" || header.substr(0, 11) == "BOX BOUNDS ";
+}
+bool is_frame_section(std::string_view header) {
+  return header == "TIMESTEP" || header == "NUMBER OF ATOMS" || is_box_header(header) ||
+         is_atoms_header(header);
+}
+
+// Skips the lines of an unknown section (its ITEM: line read) up to the next ITEM: line.
+void skip_section(LineReader &lines) {
+  std::string_view line;
+  bool more = false;
+  while ((more = lines.next(line)) && !is_item(line)) {
+  }
+  if (more)
+    lines.unread();
+}
+
 // The plan for reading the atom lines of one frame, made from the ATOMS header.
 struct Layout {
   std::vector<Column> columns;            // one per header name
@@ -145,6 +167,12 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
     for (int d = 0; d < 3; ++d) {
       if (token.empty())
         lines.fail("expected three boundary flags such as 'pp pp ff'", flags_text);
+      // LAMMPS' flags: one letter per side, p (periodic, on both sides), f, s or m.
+      const auto side = [](char c) { return c == 'f' || c == 's' || c == 'm'; };
+      if (token != "pp" && !(token.size() == 2 && side(token[0]) && side(token[1])))
+        lines.fail(std::string("bad boundary flag '") + std::string(token) + "' along " + "xyz"[d] +
+                       " (accepted: pp, or two of f, s, m such as ff or fm)",
+                   flags_text);
       box.periodic[d] = token == "pp";
       token = next_token(rest);
     }
@@ -654,12 +682,19 @@ TextDumpReader::TextDumpReader(const std::string &path, unsigned threads)
 
 bool TextDumpReader::next(Frame &frame) {
   std::string_view line;
-  do {
+  // Blank lines and sections that are no part of a frame (LAMMPS writes ITEM: UNITS and ITEM: TIME
+  // before ITEM: TIMESTEP) come before it.
+  for (;;) {
     if (!lines_.next(line))
       return false;
-  } while (trim(line).empty());
-  if (trim(line) != "ITEM: TIMESTEP")
-    lines_.fail("expected 'ITEM: TIMESTEP' at the start of a frame", line);
+    if (trim(line).empty())
+      continue;
+    if (trim(line) == "ITEM: TIMESTEP")
+      break;
+    if (!is_item(line) || is_frame_section(trim(line.substr(kItem.size()))))
+      lines_.fail("expected 'ITEM: TIMESTEP' at the start of a frame", line);
+    skip_section(lines_);
+  }
   frame.source = lines_.name();
   frame.step = read_integer_line(lines_, "TIMESTEP");
   frame.box.reset();
@@ -673,9 +708,9 @@ bool TextDumpReader::next(Frame &frame) {
       lines_.fail("ITEM: TIMESTEP before the ITEM: ATOMS of the previous frame", line);
     if (header == "NUMBER OF ATOMS") {
       natoms = read_integer_line(lines_, "NUMBER OF ATOMS");
-    } else if (header == "BOX BOUNDS" || header.substr(0, 11) == "BOX BOUNDS ") {
+    } else if (is_box_header(header)) {
       frame.box = read_box(lines_, trim(header.substr(10)));
-    } else if (header.substr(0, 5) == "ATOMS" && (header.size() == 5 || is_space(header[5]))) {
+    } else if (is_atoms_header(header)) {
       if (natoms < 0)
         lines_.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS", line);
       const Layout layout =
@@ -683,12 +718,7 @@ bool TextDumpReader::next(Frame &frame) {
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
       return true;
     } else {
-      // Unknown section: skip its lines up to the next ITEM:.
-      bool more = false;
-      while ((more = lines_.next(line)) && !is_item(line)) {
-      }
-      if (more)
-        lines_.unread();
+      skip_section(lines_);
     }
   }
   lines_.fail("unexpected end of file before ITEM: ATOMS", "");

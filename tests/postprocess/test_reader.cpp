@@ -353,11 +353,15 @@ TEST(TextReader, UnwrapsTriclinicBoxesWithTilt) {
 }
 
 TEST(TextReader, SkipsUnknownSectionsAndReadsManyFramesAndOldBoxHeaders) {
-  const std::string text = std::string(kSmall) + "ITEM: TIMESTEP\n200\nITEM: UNITS\nsi\nITEM: TIME\n0.5\n"
-                                                 "ITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS\n0 1\n0 1\n0 1\n"
-                                                 "ITEM: ATOMS id xu yu zu diameter\r\n9 1 2 3 4\r\n\n\n";
+  // Unknown sections inside a frame, before its ITEM: TIMESTEP (LAMMPS' dump_modify units yes and
+  // time yes write them there) and after its atoms.
+  const std::string text = "ITEM: UNITS\nlj\nITEM: TIME\n0\n" + std::string(kSmall) +
+                           "ITEM: EXTRA\nsome text\n\nITEM: UNITS\nsi\nITEM: TIMESTEP\n200\nITEM: UNITS\nsi\n"
+                           "ITEM: TIME\n0.5\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS\n0 1\n0 1\n0 1\n"
+                           "ITEM: ATOMS id xu yu zu diameter\r\n9 1 2 3 4\r\n\n\nITEM: TIME\n1\n";
   const auto frames = read_text(text);
   ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].step, 100);
   EXPECT_EQ(frames[1].step, 200);
   EXPECT_EQ(frames[1].id, (std::vector<std::int64_t>{9}));
   EXPECT_EQ(frames[1].radius, (std::vector<double>{2}));
@@ -571,6 +575,14 @@ INSTANTIATE_TEST_SUITE_P(
     AllPaths, TextReaderErrors,
     ::testing::Values(
         BadInput{"garbage\n", "mem:1: expected 'ITEM: TIMESTEP' at the start of a frame: 'garbage'"},
+        BadInput{"ITEM: UNITS\nsi\nITEM: NUMBER OF ATOMS\n2\n",
+                 "mem:3: expected 'ITEM: TIMESTEP' at the start of a frame: 'ITEM: NUMBER OF ATOMS'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp qq ff\n",
+                 "mem:3: bad boundary flag 'qq' along y (accepted: pp, or two of f, s, m such as ff or fm): "
+                 "'pp qq ff'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pf ff ff\n",
+                 "mem:3: bad boundary flag 'pf' along x (accepted: pp, or two of f, s, m such as ff or fm): "
+                 "'pf ff ff'"},
         BadInput{"ITEM: TIMESTEP\nabc\n",
                  "mem:2: expected a non-negative integer after ITEM: TIMESTEP: 'abc'"},
         BadInput{"ITEM: TIMESTEP\n", "mem:1: unexpected end of file after ITEM: TIMESTEP: ''"},
