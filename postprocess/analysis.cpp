@@ -140,6 +140,24 @@ const Box *periodic_box(const Frame &frame) { return periodic_box(frame.box); }
 
 std::string where(const Frame &frame) { return frame.source + ": step " + std::to_string(frame.step); }
 
+// The line of row `row` of a text dump's frame; empty for frames without lines (VTK files).
+std::string line_of(const Frame &frame, std::size_t row) {
+  return frame.first_line > 0 ? std::to_string(frame.first_line + row) : "";
+}
+
+// where(frame), with the line of row `row` after the file name when the frame has lines.
+std::string where(const Frame &frame, std::size_t row) {
+  const std::string line = line_of(frame, row);
+  return line.empty() ? where(frame) : frame.source + ":" + line + ": step " + std::to_string(frame.step);
+}
+
+// The error of an id at rows `earlier` and `row` of a frame, naming both lines when it has them.
+InputError duplicate_id(const Frame &frame, std::size_t row, std::size_t earlier) {
+  const std::string line = line_of(frame, earlier);
+  return InputError(where(frame, row) + ": duplicate id " + std::to_string(frame.id[row]) +
+                    (line.empty() ? "" : " (also on line " + line + ")"));
+}
+
 std::string list_ids(const std::vector<std::int64_t> &ids) {
   constexpr std::size_t kShown = 10;
   std::string text;
@@ -280,8 +298,8 @@ inline void separation(const Box *box, const double *x, const double *y, const d
 
 } // namespace
 
-std::optional<std::int64_t> IdIndex::assign(const std::int64_t *ids, const std::uint32_t *position,
-                                            std::size_t n) {
+std::optional<std::size_t> IdIndex::assign(const std::int64_t *ids, const std::uint32_t *position,
+                                           std::size_t n) {
   table_.clear();
   map_.clear();
   const auto [lowest, highest] = std::minmax_element(ids, ids + n);
@@ -294,11 +312,14 @@ std::optional<std::int64_t> IdIndex::assign(const std::int64_t *ids, const std::
     map_.reserve(n);
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const bool fresh =
-        dense ? std::exchange(table_[static_cast<std::size_t>(ids[k] - lowest_)], position[k]) == kAbsent
-              : map_.emplace(ids[k], position[k]).second;
-    if (!fresh)
-      return ids[k];
+    if (dense) {
+      std::uint32_t &entry = table_[static_cast<std::size_t>(ids[k] - lowest_)];
+      if (entry != kAbsent)
+        return k;
+      entry = position[k];
+    } else if (!map_.emplace(ids[k], position[k]).second) {
+      return k;
+    }
   }
   return std::nullopt;
 }
@@ -376,7 +397,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   });
   // In the first frame's order: sequential when its ids are sorted, as LIGGGHTS writes them.
   if (const auto duplicate = index_of_id_.assign(first.id.data(), reference_index.data(), n))
-    throw InputError(where(first) + ": duplicate id " + std::to_string(*duplicate));
+    throw duplicate_id(first, *duplicate, order_[index_of_id_.find(first.id[*duplicate])]);
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
   const Box *box = periodic_box(ref.box);
@@ -454,14 +475,17 @@ void Analysis::gather(const Frame &frame) {
   gathered_.clear();
   slot_.assign(nref, kAbsent);
   std::vector<std::int64_t> unknown;
+  std::size_t first_unknown = 0; // row of unknown[0]
   for (std::size_t k = 0; k < frame.size(); ++k) {
     const std::uint32_t r = index_of_id_.find(frame.id[k]);
     if (r == kAbsent) {
+      if (unknown.empty())
+        first_unknown = k;
       unknown.push_back(frame.id[k]);
       continue;
     }
     if (slot_[r] != kAbsent)
-      throw InputError(where(frame) + ": duplicate id " + std::to_string(frame.id[k]));
+      throw duplicate_id(frame, k, slot_[r]);
     slot_[r] = static_cast<std::uint32_t>(k);
   }
   std::vector<std::uint32_t> missing; // first-frame indices
@@ -495,7 +519,7 @@ void Analysis::gather(const Frame &frame) {
                      " ids of the first frame are missing: " + list_ids(ids) + " (--intersect drops them)");
   }
   if (!unknown.empty())
-    throw InputError(where(frame) + ": " + std::to_string(unknown.size()) +
+    throw InputError(where(frame, first_unknown) + ": " + std::to_string(unknown.size()) +
                      " ids are not in the first frame: " + list_ids(unknown) + " (--intersect drops them)");
 }
 

@@ -63,8 +63,9 @@ class IdIndex {
 public:
   static constexpr std::uint32_t kAbsent = UINT32_MAX;
 
-  // Indexes ids[k] -> position[k] for k < n; returns an id that occurs twice, if any.
-  std::optional<std::int64_t> assign(const std::int64_t *ids, const std::uint32_t *position, std::size_t n);
+  // Indexes ids[k] -> position[k] for k < n; returns the first k whose id occurred before, if any (the
+  // index keeps the position of its first occurrence).
+  std::optional<std::size_t> assign(const std::int64_t *ids, const std::uint32_t *position, std::size_t n);
   std::uint32_t find(std::int64_t id) const;
 
 private:

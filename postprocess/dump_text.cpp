@@ -715,6 +715,7 @@ bool TextDumpReader::next(Frame &frame) {
         lines_.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS", line);
       const Layout layout =
           make_layout(header.substr(5), lines_, line, frame.box ? &*frame.box : nullptr, read_types_);
+      frame.first_line = lines_.line_number() + 1;
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
       return true;
     } else {

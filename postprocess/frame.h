@@ -33,7 +33,8 @@ struct Box {
 };
 
 struct Frame {
-  std::string source; // file the frame came from
+  std::string source;         // file the frame came from
+  std::size_t first_line = 0; // line number of its first atom line in a text dump; 0 for VTK files
   std::int64_t step = 0;
   std::optional<Box> box;
   std::vector<std::int64_t> id;

@@ -8,9 +8,11 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <iterator>
 
 namespace sinter {
 
@@ -40,7 +42,7 @@ public:
       std::string_view what = code == Z_ERRNO ? std::strerror(errno) : message;
       if (what.substr(0, path_.size() + 2) == path_ + ": ") // zlib's messages start with the path
         what.remove_prefix(path_.size() + 2);
-      throw InputError(path_ + ": read error: " + std::string(what));
+      throw ReadError(std::string(what));
     }
     return static_cast<std::size_t>(n);
   }
@@ -143,7 +145,18 @@ bool LineReader::fill() {
   if (buffer_.size() - end_ < kChunk / 2)
     buffer_.resize(buffer_.size() * 2);
   data_ = buffer_.data();
-  const std::size_t n = source_->read(buffer_.data() + end_, buffer_.size() - end_);
+  std::size_t n = 0;
+  try {
+    n = source_->read(buffer_.data() + end_, buffer_.size() - end_);
+  } catch (const ReadError &e) {
+    // The input broke off in the line after the complete ones still in the buffer.
+    const char *first = data_ + begin_, *last = data_ + end_;
+    const auto complete = static_cast<std::size_t>(std::count(first, last, '\n'));
+    const char *partial =
+        std::find(std::make_reverse_iterator(last), std::make_reverse_iterator(first), '\n').base();
+    fail_at(line_number_ + complete + 1, std::string("read error: ") + e.what(),
+            std::string_view(partial, static_cast<std::size_t>(last - partial)));
+  }
   eof_ = n == 0;
   end_ += n;
   return n > 0;

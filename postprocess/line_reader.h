@@ -5,17 +5,25 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace sinter {
 
+// A source that cannot be read on (a truncated gzip stream, an I/O error): `what` says why; the line
+// reader adds the file name and the line where the input broke off.
+class ReadError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 // Where the bytes come from.
 class ByteSource {
 public:
   virtual ~ByteSource() = default;
-  // Reads up to `size` bytes into `buffer`; returns 0 at the end. Throws InputError on read errors.
+  // Reads up to `size` bytes into `buffer`; returns 0 at the end. Throws ReadError on read errors.
   virtual std::size_t read(char *buffer, std::size_t size) = 0;
   // All of the bytes at once when the source holds them in memory (then read() is not called).
   virtual std::optional<std::string_view> contents() const { return std::nullopt; }

@@ -68,7 +68,12 @@ cli_test(truncated "${corpus}/truncated.dump" -DFAIL=1
 cli_test(bad_number "${corpus}/bad_number.dump" -DFAIL=1
          "-DSTDERR=bad_number.dump:6: bad value '1e999' in column 2: '1 1e999 0 0 1'")
 cli_test(new_ids "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump" -DFAIL=1
-         "-DSTDERR=liggghts_periodic.dump: step 0: 105 ids are not in the first frame: 21 22 23 24 25 26 27 28 29 30 ... \\(--intersect drops them\\)")
+         "-DSTDERR=liggghts_periodic.dump:30: step 0: 105 ids are not in the first frame: 21 22 23 24 25 26 27 28 29 30 ... \\(--intersect drops them\\)")
+# A repeated id names both lines (the first frame of a text dump, and a later one).
+cli_test(duplicate_id "${corpus}/duplicate_id.dump" -DFAIL=1
+         "-DSTDERR=duplicate_id.dump:12: step 0: duplicate id 2 \\(also on line 11\\)\n$")
+cli_test(duplicate_id_later "${corpus}/simple.dump|${corpus}/duplicate_id_later.dump" -DFAIL=1
+         "-DSTDERR=duplicate_id_later.dump:12: step 20: duplicate id 3 \\(also on line 11\\)\n$")
 cli_test(missing_ids "${data}/liggghts_periodic.dump|${corpus}/liggghts_head.dump|--csv|-" -DFAIL=1
          "-DSTDERR=liggghts_head.dump: step 0 comes after step 1500")
 cli_test(intersect "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump|--intersect"

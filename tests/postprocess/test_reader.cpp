@@ -6,12 +6,15 @@
 #include "test_util.h"
 #include "token_index.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <random>
+
+#include <zlib.h>
 
 namespace sinter::test {
 namespace {
@@ -653,12 +656,26 @@ TEST(TextReader, ReportsMissingAndCorruptFiles) {
   EXPECT_EQ(error_of([&] { read_text_file(dir / "none.dump"); }),
             (dir / "none.dump").string() + ": cannot open: No such file or directory");
   Frame f = lattice_frame(3000, 2, 1, 6);
-  std::string packed;
-  write_gzip(dir / "full.gz", dump_text({f}, {"id", "x", "y", "z", "radius"}));
-  packed = read_file(dir / "full.gz");
+  const std::string text = dump_text({f}, {"id", "x", "y", "z", "radius"});
+  write_gzip(dir / "full.gz", text);
+  const std::string packed = read_file(dir / "full.gz");
   write_file(dir / "cut.gz", packed.substr(0, packed.size() / 2));
+  // The text that zlib gets out of the cut stream (a prefix of the dump) ends in the line named, which
+  // is shown as far as it goes.
+  gzFile cut = gzopen((dir / "cut.gz").c_str(), "rb");
+  ASSERT_NE(cut, nullptr);
+  std::string recovered(text.size(), '\0');
+  const int length = gzread(cut, recovered.data(), static_cast<unsigned>(recovered.size()));
+  gzclose(cut);
+  ASSERT_GT(length, 0);
+  recovered.resize(static_cast<std::size_t>(length));
+  ASSERT_EQ(text.substr(0, recovered.size()), recovered);
+  const std::size_t last_newline = recovered.rfind('\n');
+  const auto line = std::count(recovered.begin(), recovered.end(), '\n') + 1;
+  EXPECT_GT(line, 100);
   EXPECT_EQ(error_of([&] { read_text_file(dir / "cut.gz"); }),
-            (dir / "cut.gz").string() + ": read error: unexpected end of file");
+            (dir / "cut.gz").string() + ":" + std::to_string(line) +
+                ": read error: unexpected end of file: '" + recovered.substr(last_newline + 1) + "'");
 }
 
 TEST(Series, ReadsFilesInTurnAndRejectsStepsGoingBack) {
