@@ -1,6 +1,7 @@
 // sinter-post: agglomeration measures (Wang & Chen 2012, Sect. 3) of a series of LIGGGHTS dumps.
 #include "analysis.h"
 #include "format.h"
+#include "parse_number.h"
 #include "series.h"
 #include "vtk_output.h"
 
@@ -12,7 +13,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -25,10 +25,12 @@ using Clock = std::chrono::steady_clock;
 
 const char *const kDescription = R"(Agglomeration measures of a sintering DEM run (Wang & Chen 2012, Sect. 3).
 
-DUMP files: LIGGGHTS `dump custom` text (one or many frames per file, gzip too) or `dump custom/vtk`
-files (.vtk, .vtp, .vtu; the step is taken from the file name), given in step order. Columns by name:
-id; xu yu zu, or x y z (unwrapped with ix iy iz along periodic axes); radius or diameter; type (optional,
-read from the first frame for the --vtk fields; other columns are skipped).
+DUMP files: LIGGGHTS `dump custom` text (one or many frames per file, gzip too; /dev/stdin) or
+`dump custom/vtk` files (.vtk, .vtp, .vtu; the step is taken from the file name), given in step order.
+Columns by name: id; xu yu zu, or x y z (unwrapped with ix iy iz along periodic axes); radius or
+diameter; type (optional, read from the first frame for the --vtk fields; other columns are skipped).
+Frames without particles before the first with some, and a frame repeating the step of the one before
+it, are skipped with a note on standard error.
 
 The first frame is the reference. CSV columns (one row per frame):
   step,time,n,densification,variance,theta_mean_deg,coordination_mean
@@ -109,6 +111,46 @@ private:
   Clock::time_point last_{}; // long ago: the first frame is shown at once
 };
 
+// Checks of option values, whose messages name the value and the accepted range (CLI11 puts the option's
+// name before them).
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](const std::string &text) {
+        double value = 0;
+        return sinter::parse_double(text, value) && value > 0
+                   ? std::string()
+                   : "'" + text + "' is not a positive number (accepted: a number > 0)";
+      },
+      "");
+}
+CLI::Validator positive_integer() {
+  return CLI::Validator(
+      [](const std::string &text) {
+        long long value = 0;
+        return sinter::parse_integer(text, value) && value > 0 && value <= 1024
+                   ? std::string()
+                   : "'" + text + "' is not a whole number from 1 to 1024";
+      },
+      "");
+}
+
+const std::vector<std::pair<std::string, VolumeMethod>> kVolumeMethods{
+    {"gyration", VolumeMethod::Gyration}, {"hull", VolumeMethod::Hull}, {"box", VolumeMethod::Box}};
+
+CLI::Validator one_of(const std::vector<std::pair<std::string, VolumeMethod>> &names) {
+  return CLI::Validator(
+      [&names](const std::string &text) {
+        std::string accepted;
+        for (const auto &entry : names) {
+          if (entry.first == text)
+            return std::string();
+          accepted += (accepted.empty() ? "" : ", ") + entry.first;
+        }
+        return "'" + text + "' is not a volume method (accepted: " + accepted + ")";
+      },
+      "");
+}
+
 int run(int argc, char **argv) {
   CLI::App app(kDescription, "sinter-post");
   std::vector<std::string> dumps;
@@ -118,19 +160,18 @@ int run(int argc, char **argv) {
   sinter::AnalysisOptions options;
   bool timing = false;
   options.threads = std::max(1u, std::thread::hardware_concurrency());
-  app.add_option("DUMP", dumps, "dump files in step order")->required()->check(CLI::ExistingFile);
+  app.add_option("DUMP", dumps, "dump files in step order (/dev/stdin for standard input)")->required();
   app.add_option("--csv", csv_path, "write the per-frame CSV to FILE ('-': standard output)")
       ->type_name("FILE");
   app.add_option("--vtk", vtk_dir, "write DIR/sinter_STEP.vtp per frame and DIR/sinter.pvd")
       ->type_name("DIR");
-  app.add_option("--dt", dt, "time step in seconds: time = step * dt")->check(CLI::PositiveNumber);
-  const std::map<std::string, VolumeMethod> methods{
-      {"gyration", VolumeMethod::Gyration}, {"hull", VolumeMethod::Hull}, {"box", VolumeMethod::Box}};
-  app.add_option("--volume", volume, "how V is measured: gyration, hull or box (default: see above)")
-      ->transform(CLI::CheckedTransformer(methods).description(""))
+  app.add_option("--dt", dt, "time step in seconds: time = step * dt")->check(positive_number());
+  std::string volume_name;
+  app.add_option("--volume", volume_name, "how V is measured: gyration, hull or box (default: see above)")
+      ->check(one_of(kVolumeMethods))
       ->type_name("METHOD");
   app.add_option("--cutoff", options.cutoff_factor, "neighbour cutoff in mean radii (default 3)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");
   app.add_flag("--intersect", options.intersect,
                "drop ids missing from a frame or new in it instead of stopping");
@@ -141,8 +182,16 @@ int run(int argc, char **argv) {
                "print the seconds of each step (first frame, later frames) to standard error");
   app.add_option("--threads", options.threads,
                  "threads for parsing, the neighbour search and the measures (default: cores)")
-      ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+      ->check(positive_integer());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    // CLI11 prints the message (--help: the help); a bad command line exits with status 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  for (const auto &[name, method] : kVolumeMethods)
+    if (name == volume_name)
+      volume = method;
 
   const auto start_read = Clock::now();
   sinter::FrameSeries series(dumps, options.threads);
@@ -152,6 +201,16 @@ int run(int argc, char **argv) {
   Timing t, first_frame;
   if (!series.next(frame))
     throw sinter::InputError(dumps.front() + ": no frames");
+  // LIGGGHTS dumps the steps before the particles are inserted too: the reference is the first frame
+  // with particles.
+  std::size_t empty_frames = 0;
+  for (; frame.size() == 0; ++empty_frames)
+    if (!series.next(frame))
+      throw sinter::InputError(dumps.front() + ": no frame has particles");
+  if (empty_frames > 0)
+    std::fprintf(
+        stderr, "sinter-post: %zu frame%s without particles skipped; the reference is %s: step %lld\n",
+        empty_frames, empty_frames == 1 ? "" : "s", frame.source.c_str(), static_cast<long long>(frame.step));
   series.read_types(false);
   t.read += seconds_since(start_read);
 
@@ -186,7 +245,9 @@ int run(int argc, char **argv) {
     const sinter::FrameMetrics m = frames == 0 ? analysis.analyse_first(frame, frame_fields, t.steps)
                                                : analysis.analyse(frame, frame_fields, t.steps);
     ++frames;
-    const double time = dt ? static_cast<double>(m.step) * *dt : std::numeric_limits<double>::quiet_NaN();
+    // To 15 digits: the product's last-bit error would show in the shortest text of the double.
+    const double time = dt ? sinter::round_to_significant(static_cast<double>(m.step) * *dt, 15)
+                           : std::numeric_limits<double>::quiet_NaN();
     if (csv) {
       const auto start = Clock::now();
       *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
@@ -207,6 +268,10 @@ int run(int argc, char **argv) {
     more = series.next(frame);
     t.read += seconds_since(start);
   }
+  if (series.repeated_steps() > 0)
+    std::fprintf(stderr, "sinter-post: %zu frame%s skipped for repeating the step before (the first: %s)\n",
+                 series.repeated_steps(), series.repeated_steps() == 1 ? "" : "s",
+                 series.first_repeated().c_str());
   if (vtk)
     vtk->finish();
   if (csv && !csv->flush())

@@ -2,25 +2,36 @@
 
 #include "dump_vtk.h"
 
+#include <filesystem>
+
 namespace sinter {
 
 FrameSeries::FrameSeries(std::vector<std::string> paths, unsigned threads)
     : paths_(std::move(paths)), threads_(threads) {}
 
 bool FrameSeries::next(Frame &frame) {
+  while (read(frame))
+    if (in_order(frame))
+      return true;
+  return false;
+}
+
+bool FrameSeries::read(Frame &frame) {
   while (file_ < paths_.size()) {
     const std::string &path = paths_[file_];
+    if (!text_ && std::filesystem::is_directory(path))
+      throw InputError(path + ": is a directory, not a dump file");
     if (is_vtk_file(path)) {
       read_vtk_frame(path, frame);
       ++file_;
-      return in_order(frame);
+      return true;
     }
     if (!text_) {
       text_.emplace(path, threads_);
       text_->read_types(read_types_);
     }
     if (text_->next(frame))
-      return in_order(frame);
+      return true;
     text_.reset();
     ++file_;
   }
@@ -37,6 +48,11 @@ bool FrameSeries::in_order(const Frame &frame) {
   if (last_step_ && frame.step < *last_step_)
     throw InputError(frame.source + ": step " + std::to_string(frame.step) + " comes after step " +
                      std::to_string(*last_step_) + "; give the dumps in step order");
+  if (last_step_ && frame.step == *last_step_) {
+    if (repeated_steps_++ == 0)
+      first_repeated_ = frame.source + ": step " + std::to_string(frame.step);
+    return false;
+  }
   last_step_ = frame.step;
   return true;
 }

@@ -14,13 +14,22 @@ public:
   // `threads`: threads for parsing text dumps.
   explicit FrameSeries(std::vector<std::string> paths, unsigned threads = 1);
 
-  // Reads the next frame; false after the last. Throws InputError when the steps go backwards.
+  // Reads the next frame; false after the last. A frame with the step of the one before it (the last
+  // frame of a run and the first of the next, dumped by two dump commands) is skipped and counted.
+  // Throws InputError when the steps go backwards.
   bool next(Frame &frame);
+  // The frames skipped so far for repeating the step before them, and the first of them ("FILE: step
+  // S"; empty when none).
+  std::size_t repeated_steps() const { return repeated_steps_; }
+  const std::string &first_repeated() const { return first_repeated_; }
   // Whether the frames read from now on take the type column of text dumps (the default); see
   // TextDumpReader::read_types. VTK files always give their types.
   void read_types(bool read);
 
 private:
+  // Reads the next frame of the files, whatever its step.
+  bool read(Frame &frame);
+  // Whether the frame goes on the series (false: it repeats the last step).
   bool in_order(const Frame &frame);
 
   std::vector<std::string> paths_;
@@ -29,6 +38,8 @@ private:
   std::optional<std::int64_t> last_step_;
   unsigned threads_;
   bool read_types_ = true;
+  std::size_t repeated_steps_ = 0;
+  std::string first_repeated_;
 };
 
 } // namespace sinter

@@ -68,7 +68,7 @@ cli_test(truncated "${corpus}/truncated.dump" -DFAIL=1
 cli_test(bad_number "${corpus}/bad_number.dump" -DFAIL=1
          "-DSTDERR=bad_number.dump:6: bad value '1e999' in column 2: '1 1e999 0 0 1'")
 cli_test(new_ids "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump" -DFAIL=1
-         "-DSTDERR=liggghts_periodic.dump:30: step 0: 105 ids are not in the first frame: 21 22 23 24 25 26 27 28 29 30 ... \\(--intersect drops them\\)")
+         "-DSTDERR=liggghts_periodic.dump:164: step 500: 105 ids are not in the first frame: 21 22 23 24 25 26 27 28 29 30 ... \\(--intersect drops them\\)")
 # A repeated id names both lines (the first frame of a text dump, and a later one).
 cli_test(duplicate_id "${corpus}/duplicate_id.dump" -DFAIL=1
          "-DSTDERR=duplicate_id.dump:12: step 0: duplicate id 2 \\(also on line 11\\)\n$")
@@ -77,11 +77,34 @@ cli_test(duplicate_id_later "${corpus}/simple.dump|${corpus}/duplicate_id_later.
 cli_test(missing_ids "${data}/liggghts_periodic.dump|${corpus}/liggghts_head.dump|--csv|-" -DFAIL=1
          "-DSTDERR=liggghts_head.dump: step 0 comes after step 1500")
 cli_test(intersect "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump|--intersect"
-         "-DSTDOUT=\n0,,20,0,[^\n]*\n0,,20,[^\n]*\n500,,20,[^\n]*\n1000,,20,[^\n]*\n1500,,20,")
-cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 "-DSTDERR=--volume: Check cube value in {")
+         "-DSTDOUT=\n0,,20,0,[^\n]*\n500,,20,[^\n]*\n1000,,20,[^\n]*\n1500,,20,"
+         "-DSTDERR=1 frame skipped for repeating the step before \\(the first: [^\n]*liggghts_periodic.dump: step 0\\)")
+# A bad command line: the option, the value and what is accepted; exit status 2.
+cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--volume: 'cube' is not a volume method \\(accepted: gyration, hull, box\\)")
+cli_test(volume_by_number "${corpus}/simple.dump|--volume|1" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--volume: '1' is not a volume method")
+cli_test(bad_cutoff "${corpus}/simple.dump|--cutoff|0" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--cutoff: '0' is not a positive number \\(accepted: a number > 0\\)")
+cli_test(bad_dt "${corpus}/simple.dump|--dt|abc" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--dt: 'abc' is not a positive number")
+cli_test(bad_threads "${corpus}/simple.dump|--threads|0" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--threads: '0' is not a whole number from 1 to 1024")
+# time = step * dt to 15 digits: 10 * 7e-8 is 7.000000000000001e-07 in doubles.
+cli_test(time_digits "${corpus}/simple.dump|--dt|7e-8" "-DSTDOUT=\n0,0,3,[^\n]*\n10,7e-07,3,")
+# Frames without particles before the first with some (LIGGGHTS dumps before insertion) are skipped;
+# a frame repeating the step before it (two dump commands, one per run) is skipped.
+cli_test(empty_first_frames "${corpus}/empty_first.dump" "-DSTDOUT=^step,[^\n]*\n5,,3,0,[^\n]*\n$"
+         "-DSTDERR=^sinter-post: 2 frames without particles skipped; the reference is [^\n]*empty_first.dump: step 5\n$")
+cli_test(repeated_step "${corpus}/simple.dump|${corpus}/simple_next.dump|--vtk|${out}/repeated"
+         -DFILE=${out}/repeated/sinter.pvd
+         "-DFILE_REGEX=file=\"sinter_0.vtp\"/>\n[^\n]*file=\"sinter_10.vtp\"/>\n[^\n]*file=\"sinter_20.vtp\"/>\n  </Collection>"
+         "-DSTDERR=^sinter-post: 1 frame skipped for repeating the step before \\(the first: [^\n]*simple_next.dump: step 10\\)\n$")
 cli_test(volume_box_without_box "${data}/liggghts_periodic_0.vtp|--volume|box" -DFAIL=1
          "-DSTDERR=liggghts_periodic_0.vtp: step 0: --volume box needs the box bounds, which this frame lacks")
-cli_test(no_such_file "${out}/none.dump" -DFAIL=1 "-DSTDERR=File does not exist")
+cli_test(no_such_file "${out}/none.dump" -DFAIL=1 -DSTATUS=1
+         "-DSTDERR=none.dump: cannot open: No such file or directory\n$")
+cli_test(directory "${out}" -DFAIL=1 -DSTATUS=1 "-DSTDERR=cli: is a directory, not a dump file\n$")
 cli_test(timing "${corpus}/simple.dump|--timing|--csv|${out}/t.csv"
          "-DSTDERR=timing: 2 frames, 3 particles.*first frame +later frames \\(mean\\)\n +read\\+parse +[0-9.]+ +[0-9.]+\n.*coordination.*analysis \\(sum of steps\\)")
 # The later frames' VTK fields carry the first frame's types (only the first frame's type column is read).

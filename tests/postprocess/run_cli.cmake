@@ -1,10 +1,13 @@
 # Runs sinter-post once and checks its exit status, standard error and output files.
-#   cmake -DEXE=... -DARGS=a|b|c [-DFAIL=1] [-DSTDERR=regex] [-DSTDOUT=regex]
+#   cmake -DEXE=... -DARGS=a|b|c [-DFAIL=1] [-DSTATUS=code] [-DSTDERR=regex] [-DSTDOUT=regex]
 #         [-DFILE=path -DFILE_REGEX=regex] -P run_cli.cmake
 # ARGS are separated by '|' (ctest would split ';').
 string(REPLACE "|" ";" args "${ARGS}")
 execute_process(COMMAND ${EXE} ${args} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "exit status ${status}\nstdout:\n${out}\nstderr:\n${err}")
+if(DEFINED STATUS AND NOT status EQUAL STATUS)
+  message(FATAL_ERROR "expected exit status ${STATUS}")
+endif()
 if(FAIL AND status EQUAL 0)
   message(FATAL_ERROR "expected a non-zero exit status")
 elseif(NOT FAIL AND NOT status EQUAL 0)

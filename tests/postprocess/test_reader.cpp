@@ -698,6 +698,24 @@ TEST(Series, ReadsFilesInTurnAndRejectsStepsGoingBack) {
             (dir / "a.dump").string() + ": step 10 comes after step 30; give the dumps in step order");
 }
 
+TEST(Series, SkipsFramesThatRepeatTheStepBeforeThem) {
+  // Two dump commands, one per run, both write the step between the runs.
+  const auto dir = scratch_dir();
+  Frame f = lattice_frame(8, 2, 1, 6);
+  const std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
+  f.step = 10;
+  write_file(dir / "run1.dump", dump_text({f, shrunk(f, 0.9, f.box->lo.data(), 20)}, columns));
+  Frame g = shrunk(f, 0.9, f.box->lo.data(), 20);
+  write_file(dir / "run2.dump", dump_text({g, g, shrunk(f, 0.8, f.box->lo.data(), 30)}, columns));
+  FrameSeries series({(dir / "run1.dump").string(), (dir / "run2.dump").string()});
+  std::vector<std::int64_t> steps;
+  for (Frame h; series.next(h);)
+    steps.push_back(h.step);
+  EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20, 30}));
+  EXPECT_EQ(series.repeated_steps(), 2u);
+  EXPECT_EQ(series.first_repeated(), (dir / "run2.dump").string() + ": step 20");
+}
+
 TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
   // Without types, the type column is skipped like an unknown one: its text is not checked.
   const auto dir = scratch_dir();
