@@ -830,10 +830,11 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
           [&](std::size_t begin, std::size_t end) { return count_contacts(begin, end, nullptr); });
     } else {
       // A contact adds to two particles, whose rows may be another thread's: each thread counts into
-      // its own array (the first into the field), added afterwards; integers, so the same on any
-      // number of threads.
+      // its own array (the first into the field, the others into storage kept from frame to frame),
+      // added afterwards; integers, so the same on any number of threads.
       const unsigned threads = useful_threads(lists.particles(), options_.threads);
-      std::vector<std::vector<int>> counts(threads);
+      std::vector<std::vector<int>> &counts = field_scratch_.contacts;
+      counts.resize(std::max<std::size_t>(counts.size(), threads));
       std::vector<std::size_t> found(threads, 0);
       for_each_range(lists.particles(), threads, [&](unsigned t, std::size_t begin, std::size_t end) {
         if (t > 0)

@@ -155,11 +155,13 @@ private:
   Points current_; // the gathered positions (the frame's own when it is in the order of the reference)
   const double *radius_ = nullptr; // and radii
 
-  // Storage that in_first_frame_order swaps with the fields' own, kept from frame to frame.
+  // Storage for the per-particle fields, kept from frame to frame: in_first_frame_order swaps it with the
+  // fields' own; the contact counts of each thread but the first.
   struct FieldScratch {
     std::vector<std::int64_t> id;
     std::vector<int> integer;
     std::vector<double> real, vector;
+    std::vector<std::vector<int>> contacts;
   };
   FieldScratch field_scratch_;
 

@@ -633,6 +633,7 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     // The first bad line wins: run_on_threads rethrows the error of the earliest part.
     run_on_threads(static_cast<unsigned>(parts), [&](unsigned part) {
       std::size_t before = 0; // lines of the earlier parts
+      // Nothing before set_value may throw: the later parts wait for it.
       if (part > 0) {
         counted[part - 1].set_value(count_lines(start[part - 1], start[part]));
         for (std::size_t k = 0; k < part; ++k)

@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
-#include <iterator>
 
 namespace sinter {
 
@@ -149,13 +148,10 @@ bool LineReader::fill() {
   try {
     n = source_->read(buffer_.data() + end_, buffer_.size() - end_);
   } catch (const ReadError &e) {
-    // The input broke off in the line after the complete ones still in the buffer.
-    const char *first = data_ + begin_, *last = data_ + end_;
-    const auto complete = static_cast<std::size_t>(std::count(first, last, '\n'));
-    const char *partial =
-        std::find(std::make_reverse_iterator(last), std::make_reverse_iterator(first), '\n').base();
-    fail_at(line_number_ + complete + 1, std::string("read error: ") + e.what(),
-            std::string_view(partial, static_cast<std::size_t>(last - partial)));
+    // fill() reads on only when the unread tail holds no '\n': the input broke off in the line after
+    // the last one returned, whose text so far is the tail.
+    fail_at(line_number_ + 1, std::string("read error: ") + e.what(),
+            std::string_view(data_ + begin_, end_ - begin_));
   }
   eof_ = n == 0;
   end_ += n;

@@ -101,18 +101,20 @@ public:
     std::fprintf(stderr, "\rsinter-post: frame %zu, step %lld, %s\033[K", frames,
                  static_cast<long long>(frame.step), frame.source.c_str());
   }
-  ~Progress() {
+  // Erases the status line (before other output on standard error).
+  void clear() {
     if (enabled_)
       std::fprintf(stderr, "\r\033[K");
   }
+  ~Progress() { clear(); }
 
 private:
   bool enabled_;
   Clock::time_point last_{}; // long ago: the first frame is shown at once
 };
 
-// Checks of option values, whose messages name the value and the accepted range (CLI11 puts the option's
-// name before them).
+// Option values are read as text, checked by these validators (whose messages name the value and what is
+// accepted; CLI11 puts the option's name before them), then converted by the same parsers.
 CLI::Validator positive_number() {
   return CLI::Validator(
       [](const std::string &text) {
@@ -123,13 +125,14 @@ CLI::Validator positive_number() {
       },
       "");
 }
-CLI::Validator positive_integer() {
+constexpr long long kMaxThreads = 1024;
+CLI::Validator thread_count() {
   return CLI::Validator(
       [](const std::string &text) {
         long long value = 0;
-        return sinter::parse_integer(text, value) && value > 0 && value <= 1024
+        return sinter::parse_integer(text, value) && value > 0 && value <= kMaxThreads
                    ? std::string()
-                   : "'" + text + "' is not a whole number from 1 to 1024";
+                   : "'" + text + "' is not a whole number from 1 to " + std::to_string(kMaxThreads);
       },
       "");
 }
@@ -137,11 +140,11 @@ CLI::Validator positive_integer() {
 const std::vector<std::pair<std::string, VolumeMethod>> kVolumeMethods{
     {"gyration", VolumeMethod::Gyration}, {"hull", VolumeMethod::Hull}, {"box", VolumeMethod::Box}};
 
-CLI::Validator one_of(const std::vector<std::pair<std::string, VolumeMethod>> &names) {
+CLI::Validator volume_method() {
   return CLI::Validator(
-      [&names](const std::string &text) {
+      [](const std::string &text) {
         std::string accepted;
-        for (const auto &entry : names) {
+        for (const auto &entry : kVolumeMethods) {
           if (entry.first == text)
             return std::string();
           accepted += (accepted.empty() ? "" : ", ") + entry.first;
@@ -149,6 +152,12 @@ CLI::Validator one_of(const std::vector<std::pair<std::string, VolumeMethod>> &n
         return "'" + text + "' is not a volume method (accepted: " + accepted + ")";
       },
       "");
+}
+
+double number_of(const std::string &checked_text) {
+  double value = 0;
+  sinter::parse_double(checked_text, value);
+  return value;
 }
 
 int run(int argc, char **argv) {
@@ -165,13 +174,16 @@ int run(int argc, char **argv) {
       ->type_name("FILE");
   app.add_option("--vtk", vtk_dir, "write DIR/sinter_STEP.vtp per frame and DIR/sinter.pvd")
       ->type_name("DIR");
-  app.add_option("--dt", dt, "time step in seconds: time = step * dt")->check(positive_number());
-  std::string volume_name;
+  std::string dt_text, volume_name, cutoff_text, threads_text;
+  app.add_option("--dt", dt_text, "time step in seconds: time = step * dt")
+      ->check(positive_number())
+      ->type_name("SECONDS");
   app.add_option("--volume", volume_name, "how V is measured: gyration, hull or box (default: see above)")
-      ->check(one_of(kVolumeMethods))
+      ->check(volume_method())
       ->type_name("METHOD");
-  app.add_option("--cutoff", options.cutoff_factor, "neighbour cutoff in mean radii (default 3)")
-      ->check(positive_number());
+  app.add_option("--cutoff", cutoff_text, "neighbour cutoff in mean radii (default 3)")
+      ->check(positive_number())
+      ->type_name("FACTOR");
   app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");
   app.add_flag("--intersect", options.intersect,
                "drop ids missing from a frame or new in it instead of stopping");
@@ -180,15 +192,22 @@ int run(int argc, char **argv) {
                "centroid's translation and rotation; free compacts only)");
   app.add_flag("--timing", timing,
                "print the seconds of each step (first frame, later frames) to standard error");
-  app.add_option("--threads", options.threads,
+  app.add_option("--threads", threads_text,
                  "threads for parsing, the neighbour search and the measures (default: cores)")
-      ->check(positive_integer());
+      ->check(thread_count())
+      ->type_name("N");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {
     // CLI11 prints the message (--help: the help); a bad command line exits with status 2.
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (!dt_text.empty())
+    dt = number_of(dt_text);
+  if (!cutoff_text.empty())
+    options.cutoff_factor = number_of(cutoff_text);
+  if (!threads_text.empty())
+    options.threads = static_cast<unsigned>(number_of(threads_text));
   for (const auto &[name, method] : kVolumeMethods)
     if (name == volume_name)
       volume = method;
@@ -268,6 +287,7 @@ int run(int argc, char **argv) {
     more = series.next(frame);
     t.read += seconds_since(start);
   }
+  progress.clear();
   if (series.repeated_steps() > 0)
     std::fprintf(stderr, "sinter-post: %zu frame%s skipped for repeating the step before (the first: %s)\n",
                  series.repeated_steps(), series.repeated_steps() == 1 ? "" : "s",

@@ -7,7 +7,17 @@
 namespace sinter {
 
 FrameSeries::FrameSeries(std::vector<std::string> paths, unsigned threads)
-    : paths_(std::move(paths)), threads_(threads) {}
+    : paths_(std::move(paths)), threads_(threads) {
+  // Every file is there before the first is read: a misspelt name stops the run at once.
+  for (const std::string &path : paths_) {
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (!std::filesystem::exists(status))
+      throw InputError(path + ": cannot open: No such file or directory");
+    if (std::filesystem::is_directory(status))
+      throw InputError(path + ": is a directory, not a dump file");
+  }
+}
 
 bool FrameSeries::next(Frame &frame) {
   while (read(frame))
@@ -19,8 +29,6 @@ bool FrameSeries::next(Frame &frame) {
 bool FrameSeries::read(Frame &frame) {
   while (file_ < paths_.size()) {
     const std::string &path = paths_[file_];
-    if (!text_ && std::filesystem::is_directory(path))
-      throw InputError(path + ": is a directory, not a dump file");
     if (is_vtk_file(path)) {
       read_vtk_frame(path, frame);
       ++file_;
@@ -48,12 +56,14 @@ bool FrameSeries::in_order(const Frame &frame) {
   if (last_step_ && frame.step < *last_step_)
     throw InputError(frame.source + ": step " + std::to_string(frame.step) + " comes after step " +
                      std::to_string(*last_step_) + "; give the dumps in step order");
-  if (last_step_ && frame.step == *last_step_) {
+  // A frame with particles after an empty one of the same step (dumped before the insertion) is kept.
+  if (last_step_ && frame.step == *last_step_ && !last_empty_) {
     if (repeated_steps_++ == 0)
       first_repeated_ = frame.source + ": step " + std::to_string(frame.step);
     return false;
   }
   last_step_ = frame.step;
+  last_empty_ = frame.size() == 0;
   return true;
 }
 

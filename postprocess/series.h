@@ -11,7 +11,8 @@ namespace sinter {
 
 class FrameSeries {
 public:
-  // `threads`: threads for parsing text dumps.
+  // `threads`: threads for parsing text dumps. Throws InputError when a path does not exist or is a
+  // directory.
   explicit FrameSeries(std::vector<std::string> paths, unsigned threads = 1);
 
   // Reads the next frame; false after the last. A frame with the step of the one before it (the last
@@ -38,6 +39,7 @@ private:
   std::optional<std::int64_t> last_step_;
   unsigned threads_;
   bool read_types_ = true;
+  bool last_empty_ = false; // the last frame kept had no particles
   std::size_t repeated_steps_ = 0;
   std::string first_repeated_;
 };

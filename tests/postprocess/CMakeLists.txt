@@ -96,6 +96,14 @@ cli_test(time_digits "${corpus}/simple.dump|--dt|7e-8" "-DSTDOUT=\n0,0,3,[^\n]*\
 # a frame repeating the step before it (two dump commands, one per run) is skipped.
 cli_test(empty_first_frames "${corpus}/empty_first.dump" "-DSTDOUT=^step,[^\n]*\n5,,3,0,[^\n]*\n$"
          "-DSTDERR=^sinter-post: 2 frames without particles skipped; the reference is [^\n]*empty_first.dump: step 5\n$")
+# An empty frame (before insertion) followed by the first frame with particles at the same step:
+# the frame with particles is the reference, not skipped as a repeat of the empty one.
+cli_test(empty_then_same_step "${corpus}/empty_then_same_step.dump"
+         "-DSTDOUT=^step,[^\n]*\n0,,3,0,[^\n]*\n10,,3,[^\n]*\n$"
+         "-DSTDERR=^sinter-post: 1 frame without particles skipped; the reference is [^\n]*empty_then_same_step.dump: step 0\n$")
+# A VTK frame read after a text frame has no lines (Frame::first_line reset): the old message.
+cli_test(vtk_duplicate_after_text "${corpus}/simple.dump|${data}/duplicate_id_20.vtk" -DFAIL=1
+         "-DSTDERR=duplicate_id_20.vtk: step 20: duplicate id 1\n$")
 cli_test(repeated_step "${corpus}/simple.dump|${corpus}/simple_next.dump|--vtk|${out}/repeated"
          -DFILE=${out}/repeated/sinter.pvd
          "-DFILE_REGEX=file=\"sinter_0.vtp\"/>\n[^\n]*file=\"sinter_10.vtp\"/>\n[^\n]*file=\"sinter_20.vtp\"/>\n  </Collection>"
@@ -120,4 +128,11 @@ if(SCRIPT_COMMAND)
            COMMAND ${SCRIPT_COMMAND} -qec "$<TARGET_FILE:sinter-post> ${corpus}/simple.dump --csv /dev/null" /dev/null)
   set_tests_properties(postprocess.progress_on_terminal PROPERTIES LABELS postprocess
                        PASS_REGULAR_EXPRESSION "\rsinter-post: frame 1, step 0, [^\r]*simple.dump")
+  # A note printed at the end (repeated steps) starts on a line of its own, the progress line
+  # erased first: not "...simple.dump<ESC>[Ksinter-post: 1 frame skipped".
+  add_test(NAME postprocess.progress_then_note
+           COMMAND ${SCRIPT_COMMAND} -qec "$<TARGET_FILE:sinter-post> ${corpus}/simple.dump ${corpus}/simple_next.dump --csv /dev/null" /dev/null)
+  set_tests_properties(postprocess.progress_then_note PROPERTIES LABELS postprocess
+                       FAIL_REGULAR_EXPRESSION "simple.dump.\\[Ksinter-post: 1 frame skipped"
+                       PASS_REGULAR_EXPRESSION "1 frame skipped for repeating")
 endif()

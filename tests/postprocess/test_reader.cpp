@@ -583,6 +583,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp qq ff\n",
                  "mem:3: bad boundary flag 'qq' along y (accepted: pp, or two of f, s, m such as ff or fm): "
                  "'pp qq ff'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp fx ff\n",
+                 "mem:3: bad boundary flag 'fx' along y (accepted: pp, or two of f, s, m such as ff or fm): "
+                 "'pp fx ff'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pf ff ff\n",
                  "mem:3: bad boundary flag 'pf' along x (accepted: pp, or two of f, s, m such as ff or fm): "
                  "'pf ff ff'"},
@@ -714,6 +717,24 @@ TEST(Series, SkipsFramesThatRepeatTheStepBeforeThem) {
   EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20, 30}));
   EXPECT_EQ(series.repeated_steps(), 2u);
   EXPECT_EQ(series.first_repeated(), (dir / "run2.dump").string() + ": step 20");
+}
+
+TEST(Series, NamesTheFirstOfSeveralRepeatedSteps) {
+  // Two different repeated steps: first_repeated() names the first, not the last.
+  const auto dir = scratch_dir();
+  Frame f = lattice_frame(8, 2, 1, 6);
+  const std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
+  f.step = 10;
+  const Frame g = shrunk(f, 0.9, f.box->lo.data(), 20);
+  write_file(dir / "a.dump", dump_text({f, f}, columns));
+  write_file(dir / "b.dump", dump_text({g, g}, columns));
+  FrameSeries series({(dir / "a.dump").string(), (dir / "b.dump").string()});
+  std::vector<std::int64_t> steps;
+  for (Frame h; series.next(h);)
+    steps.push_back(h.step);
+  EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20}));
+  EXPECT_EQ(series.repeated_steps(), 2u);
+  EXPECT_EQ(series.first_repeated(), (dir / "a.dump").string() + ": step 10");
 }
 
 TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
