@@ -14,7 +14,9 @@
 # them with dump_modify sort id). `both` (the default) is lattice and random, `all` adds inserted.
 # Reports, per order, medians over the repetitions of sinter-post --timing: the first frame (which also
 # sets up the reference and finds its pairs) and the mean of the later frames, the load average before
-# and after, and the ratios of the goals, also over the whole series. The file stays in the page cache, so `cat` measures memory bandwidth, not the disk.
+# and after, and the ratios of the goals, also over the whole series (and from how many frames on the
+# whole run analyses no slower than it parses). The file stays in the page cache, so `cat` measures memory
+# bandwidth, not the disk.
 set -euo pipefail
 
 build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=() orders=(lattice random)
@@ -24,7 +26,7 @@ while getopts "b:n:f:r:w:t:o:" opt; do
     t) threads=(--threads "$OPTARG") ;;
     o) case $OPTARG in both) orders=(lattice random) ;; all) orders=(lattice random inserted) ;;
          *) orders=("$OPTARG") ;; esac ;;
-    *) sed -n '2,18s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    *) sed -n '2,19s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
   esac
 done
 post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
@@ -71,7 +73,11 @@ measure() { # ORDER
     printf "  later frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", c / p
     printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p
     printf "  first frame: (reference pairs + analysis) / parse time = %.3f (goal <= 1)\n", (r1 + a1) / p1
-    printf "  whole series of %d frames: analysis / parse = %.3f\n", n, (r1 + a1 + (n - 1) * a) / (p1 + (n - 1) * p) }'
+    printf "  whole series of %d frames: analysis / parse = %.3f\n", n, (r1 + a1 + (n - 1) * a) / (p1 + (n - 1) * p)
+    # The series length from which the whole run analyses no slower than it parses, with these times.
+    if (r1 + a1 <= p1) printf "  whole series: analysis <= parse from 1 frame on\n"
+    else if (a < p) printf "  whole series: analysis <= parse from %d frames on\n", 1 + int((r1 + a1 - p1) / (p - a) + 0.999999)
+    else printf "  whole series: analysis > parse at any length\n" }'
 }
 
 for order in "${orders[@]}"; do
