@@ -299,7 +299,7 @@ inline void separation(const Box *box, const double *x, const double *y, const d
 } // namespace
 
 std::optional<std::size_t> IdIndex::assign(const std::int64_t *ids, const std::uint32_t *position,
-                                           std::size_t n) {
+                                           std::size_t n, unsigned threads) {
   table_.clear();
   map_.clear();
   const auto [lowest, highest] = std::minmax_element(ids, ids + n);
@@ -307,7 +307,30 @@ std::optional<std::size_t> IdIndex::assign(const std::int64_t *ids, const std::u
                                   2 * static_cast<std::uint64_t>(n);
   if (dense) {
     lowest_ = *lowest;
-    table_.assign(static_cast<std::size_t>(*highest - *lowest) + 1, kAbsent);
+    const auto size = static_cast<std::size_t>(*highest - *lowest) + 1;
+    table_.resize(size);
+    threads = useful_threads(n, threads);
+    for_each_range(size, threads, [&](unsigned, std::size_t begin, std::size_t end) {
+      std::fill(table_.begin() + static_cast<std::ptrdiff_t>(begin),
+                table_.begin() + static_cast<std::ptrdiff_t>(end), kAbsent);
+    });
+    // The entries are written on the threads (relaxed atomic stores: plain stores, and no data race when
+    // an id repeats). Distinct ids fill n entries; fewer mean a repeated id, which the pass in file
+    // order below names, keeping first occurrences.
+    for_each_range(n, threads, [&](unsigned, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        __atomic_store_n(&table_[static_cast<std::size_t>(ids[k] - lowest_)], position[k], __ATOMIC_RELAXED);
+    });
+    const std::size_t filled =
+        chunked_sum<std::size_t>(size, threads, [&](std::size_t begin, std::size_t end) {
+          return static_cast<std::size_t>(
+              std::count_if(table_.begin() + static_cast<std::ptrdiff_t>(begin),
+                            table_.begin() + static_cast<std::ptrdiff_t>(end),
+                            [](std::uint32_t entry) { return entry != kAbsent; }));
+        });
+    if (filled == n)
+      return std::nullopt;
+    std::fill(table_.begin(), table_.end(), kAbsent);
   } else {
     map_.reserve(n);
   }
@@ -396,7 +419,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
     }
   });
   // In the first frame's order: sequential when its ids are sorted, as LIGGGHTS writes them.
-  if (const auto duplicate = index_of_id_.assign(first.id.data(), reference_index.data(), n))
+  if (const auto duplicate = index_of_id_.assign(first.id.data(), reference_index.data(), n, options.threads))
     throw duplicate_id(first, *duplicate, order_[index_of_id_.find(first.id[*duplicate])]);
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);

@@ -63,14 +63,15 @@ class IdIndex {
 public:
   static constexpr std::uint32_t kAbsent = UINT32_MAX;
 
-  // Indexes ids[k] -> position[k] for k < n; returns the first k whose id occurred before, if any (the
-  // index keeps the position of its first occurrence).
-  std::optional<std::size_t> assign(const std::int64_t *ids, const std::uint32_t *position, std::size_t n);
+  // Indexes ids[k] -> position[k] for k < n, a dense table on up to `threads` threads; returns the first
+  // k whose id occurred before, if any (the index keeps the position of its first occurrence).
+  std::optional<std::size_t> assign(const std::int64_t *ids, const std::uint32_t *position, std::size_t n,
+                                    unsigned threads);
   std::uint32_t find(std::int64_t id) const;
 
 private:
   std::int64_t lowest_ = 0;
-  std::vector<std::uint32_t> table_; // position of id lowest_ + k, when dense
+  UninitialisedVector<std::uint32_t> table_; // position of id lowest_ + k, when dense
   std::unordered_map<std::int64_t, std::uint32_t> map_;
 };
 

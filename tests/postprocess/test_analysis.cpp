@@ -597,6 +597,45 @@ Frame shrunk_and_shaken(const Frame &f, double factor, double sigma, unsigned se
   return g;
 }
 
+TEST(IdIndex, NamesTheFirstRepeatAndKeepsFirstOccurrencesOnAnyNumberOfThreads) {
+  // 200000 shuffled dense ids (the table, filled on up to 3 threads): one of them written again in the
+  // second half and another twice in the first, or only the last one repeating an earlier one; and the
+  // same ids spread out (the hash map).
+  const std::size_t n = 200000;
+  std::vector<std::int64_t> ids(n);
+  std::iota(ids.begin(), ids.end(), std::int64_t{1});
+  std::shuffle(ids.begin(), ids.end(), std::mt19937_64(8));
+  std::vector<std::uint32_t> position(n);
+  for (std::size_t k = 0; k < n; ++k)
+    position[k] = static_cast<std::uint32_t>(n - k);
+  for (const std::int64_t scale : {1, 1000}) {
+    std::vector<std::int64_t> scaled(ids);
+    for (std::int64_t &id : scaled)
+      id *= scale;
+    for (unsigned threads : {1u, 2u, 3u}) {
+      IdIndex index;
+      EXPECT_FALSE(index.assign(scaled.data(), position.data(), n, threads).has_value());
+      for (const std::size_t k : {std::size_t{0}, n / 2, n - 1})
+        EXPECT_EQ(index.find(scaled[k]), position[k]);
+      EXPECT_EQ(index.find(0), IdIndex::kAbsent);
+      EXPECT_EQ(index.find(scale * (static_cast<std::int64_t>(n) + 1)), IdIndex::kAbsent);
+      std::vector<std::int64_t> repeated(scaled);
+      repeated[150000] = repeated[7];
+      repeated[90000] = repeated[10];
+      repeated[120000] = repeated[10];
+      const std::optional<std::size_t> repeat = index.assign(repeated.data(), position.data(), n, threads);
+      ASSERT_TRUE(repeat.has_value()) << threads << " threads";
+      EXPECT_EQ(*repeat, 90000u) << threads << " threads";
+      EXPECT_EQ(index.find(repeated[10]), position[10]) << threads << " threads";
+      std::vector<std::int64_t> once(scaled); // one entry short of n
+      once[n - 1] = once[7];
+      EXPECT_EQ(index.assign(once.data(), position.data(), n, threads), std::optional<std::size_t>(n - 1))
+          << threads << " threads";
+      EXPECT_EQ(index.find(once[7]), position[7]) << threads << " threads";
+    }
+  }
+}
+
 TEST(Analysis, PerParticleFieldsDoNotDependOnTheNumberOfThreads) {
   // 80000 particles, enough for two threads in every pass of the fields: the first frame, a shrink (its
   // contacts counted over the reference neighbours) and a shake that needs a search for contacts. The
