@@ -5,6 +5,8 @@ find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nanoflann REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 # Fuzzing the dump reader (libFuzzer) needs clang, e.g.
 #   cmake -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DSINTER_FUZZ=ON
@@ -31,8 +33,8 @@ set_source_files_properties(dump_text.cpp PROPERTIES COMPILE_OPTIONS "-falign-fu
 # sqrt without errno (the distances are never negative): GCC otherwise keeps a call of sqrt for the error
 # case in the loops over the pairs, and around that call their sums live in memory, not in registers.
 set_source_files_properties(analysis.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
-target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB nanoflann::nanoflann
-                                               Threads::Threads)
+target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB PkgConfig::LIBDEFLATE
+                                               nanoflann::nanoflann Threads::Threads)
 # glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the angles theta, 4 at a time:
 # its AVX2 atan2 came with glibc 2.35, so the check links a call of it, not just the library.
 include(CheckCXXSourceCompiles)

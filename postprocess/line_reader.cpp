@@ -1,8 +1,10 @@
 #include "line_reader.h"
 
 #include "frame.h"
+#include "uninitialised.h"
 
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,6 +14,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <mutex>
 
 namespace sinter {
 
@@ -72,24 +75,104 @@ private:
   std::size_t size_;
 };
 
-// The mapping of `path` if it is a regular file that does not start with the gzip magic bytes and can
-// be mapped; null otherwise.
+// The storage of the last text inflated whole, kept for the next one: a series of one gzip file per frame
+// then writes into pages it has touched already instead of faulting in fresh ones (~40 ms per 129 MB).
+struct SpareText {
+  std::mutex mutex;
+  UninitialisedVector<char> text;
+};
+SpareText &spare_text() {
+  static SpareText spare;
+  return spare;
+}
+
+// Storage for `size` bytes: the spare text's when it is large enough.
+UninitialisedVector<char> text_storage(std::size_t size) {
+  SpareText &spare = spare_text();
+  UninitialisedVector<char> text;
+  {
+    const std::lock_guard<std::mutex> lock(spare.mutex);
+    if (spare.text.capacity() >= size)
+      text = std::move(spare.text);
+    spare.text = {};
+  }
+  // Room for a few per cent more, so that the next frame's file, a little longer, fits too (pages
+  // never written are never touched).
+  if (text.capacity() < size)
+    text.reserve(size + size / 16);
+  text.resize(size);
+  return text;
+}
+
+// A gzip file inflated whole into memory.
+class InflatedSource final : public ByteSource {
+public:
+  explicit InflatedSource(UninitialisedVector<char> text) : text_(std::move(text)) {}
+  ~InflatedSource() override {
+    SpareText &spare = spare_text();
+    const std::lock_guard<std::mutex> lock(spare.mutex);
+    spare.text = std::move(text_);
+  }
+  InflatedSource(const InflatedSource &) = delete;
+  InflatedSource &operator=(const InflatedSource &) = delete;
+  std::size_t read(char *, std::size_t) override { return 0; }
+  std::optional<std::string_view> contents() const override {
+    return std::string_view(text_.data(), text_.size());
+  }
+
+private:
+  UninitialisedVector<char> text_;
+};
+
+// Largest text inflated whole; larger files are streamed through zlib.
+constexpr std::size_t kMaxInflated = std::size_t{1} << 31;
+
+// The text of the gzip file `path` (mapped: `compressed`), inflated at once by libdeflate (twice as fast
+// as zlib's stream on this machine), when it is one gzip member whose size field (its last 4 bytes, the
+// text's size mod 2^32) is at most kMaxInflated and gives the whole text. Null otherwise (several
+// members, a larger text, a truncated or corrupt stream): zlib's stream reads those, and names the line
+// where a stream breaks off.
+std::unique_ptr<ByteSource> inflate_whole(std::string_view compressed) {
+  if (compressed.size() < 18) // gzip header and trailer
+    return nullptr;
+  std::uint32_t size = 0;
+  std::memcpy(&size, compressed.data() + compressed.size() - 4, 4); // little-endian
+  if (size == 0 || size > kMaxInflated)
+    return nullptr;
+  libdeflate_decompressor *inflater = libdeflate_alloc_decompressor();
+  if (inflater == nullptr)
+    return nullptr;
+  UninitialisedVector<char> text = text_storage(size);
+  std::size_t used = 0, written = 0;
+  const libdeflate_result result = libdeflate_gzip_decompress_ex(
+      inflater, compressed.data(), compressed.size(), text.data(), text.size(), &used, &written);
+  libdeflate_free_decompressor(inflater);
+  if (result != LIBDEFLATE_SUCCESS || used != compressed.size() || written != text.size())
+    return nullptr;
+  return std::make_unique<InflatedSource>(std::move(text));
+}
+
+// The mapping of `path` if it is a regular file that can be mapped and does not start with the gzip
+// magic bytes; for a gzip file, its text inflated whole when inflate_whole can; null otherwise.
 std::unique_ptr<ByteSource> map_plain_file(const std::string &path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0)
     return nullptr; // GzFileSource reports why
-  std::unique_ptr<ByteSource> mapped;
+  std::unique_ptr<ByteSource> source;
   struct stat status {};
-  unsigned char magic[2] = {};
-  if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode) &&
-      !(pread(fd, magic, 2, 0) == 2 && magic[0] == 0x1f && magic[1] == 0x8b)) {
+  if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode)) {
     const auto size = static_cast<std::size_t>(status.st_size);
     void *map = size > 0 ? mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0) : nullptr;
-    if (map != MAP_FAILED)
-      mapped = std::make_unique<MappedFileSource>(map, size);
+    if (map != MAP_FAILED) {
+      auto mapped = std::make_unique<MappedFileSource>(map, size);
+      const std::string_view bytes = *mapped->contents();
+      const bool gzip = bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+                        static_cast<unsigned char>(bytes[1]) == 0x8b;
+      source = gzip ? inflate_whole(bytes) : std::move(mapped);
+    }
   }
   ::close(fd);
-  return mapped;
+  return source;
 }
 
 class MemorySource final : public ByteSource {

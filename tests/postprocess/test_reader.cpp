@@ -1,5 +1,6 @@
 // The dump text reader: column mapping, unwrapping, gzip, skipped sections, and every error message.
 #include "dump_text.h"
+#include "line_reader.h"
 #include "parse_number.h"
 #include "series.h"
 #include "synthetic.h"
@@ -385,6 +386,27 @@ TEST(TextReader, ReadsGzipAndPlainFilesAlike) {
   ASSERT_EQ(packed.size(), 2u);
   for (int k = 0; k < 2; ++k)
     expect_same_particles(plain[k], packed[k], 0);
+  // One gzip member is inflated whole (the text in memory); two members (as `cat a.gz b.gz` makes) go
+  // through zlib's stream, with the same frames.
+  const auto inflated = open_file((dir / "a.dump.gz").string())->contents();
+  ASSERT_TRUE(inflated.has_value());
+  EXPECT_EQ(*inflated, text);
+  const std::size_t half = text.find("ITEM: TIMESTEP", 1);
+  write_gzip(dir / "first.gz", text.substr(0, half));
+  write_gzip(dir / "second.gz", text.substr(half));
+  write_file(dir / "two.dump.gz", read_file(dir / "first.gz") + read_file(dir / "second.gz"));
+  EXPECT_FALSE(open_file((dir / "two.dump.gz").string())->contents().has_value());
+  const auto members = read_text_file(dir / "two.dump.gz");
+  ASSERT_EQ(members.size(), 2u);
+  for (int k = 0; k < 2; ++k)
+    expect_same_particles(plain[k], members[k], 0);
+  // A wrong checksum: not inflated whole, and zlib's stream reports it.
+  std::string corrupt = read_file(dir / "a.dump.gz");
+  corrupt[corrupt.size() - 8] = static_cast<char>(corrupt[corrupt.size() - 8] ^ 1);
+  write_file(dir / "crc.dump.gz", corrupt);
+  EXPECT_FALSE(open_file((dir / "crc.dump.gz").string())->contents().has_value());
+  EXPECT_NE(error_of([&] { read_text_file(dir / "crc.dump.gz"); }).find(": read error: incorrect data check"),
+            std::string::npos);
 }
 
 TEST(TextReader, ReadsLinesLongerThanTheBufferAndHugeFramesInPieces) {
