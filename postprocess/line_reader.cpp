@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
+#include <thread>
 
 namespace sinter {
 
@@ -124,6 +126,21 @@ private:
   UninitialisedVector<char> text_;
 };
 
+// Maps the pages of [data, data + size) that are not mapped yet, without writing any byte of them
+// (MADV_POPULATE_WRITE, Linux 5.14; nothing happens on older kernels).
+void fault_in(char *data, std::size_t size) {
+#if defined(MADV_POPULATE_WRITE)
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto first = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
+  const auto last = (reinterpret_cast<std::uintptr_t>(data) + size) / page * page;
+  if (first < last)
+    madvise(reinterpret_cast<void *>(first), last - first, MADV_POPULATE_WRITE);
+#else
+  (void)data;
+  (void)size;
+#endif
+}
+
 // Largest text inflated whole; larger files are streamed through zlib.
 constexpr std::size_t kMaxInflated = std::size_t{1} << 31;
 
@@ -143,9 +160,13 @@ std::unique_ptr<ByteSource> inflate_whole(std::string_view compressed) {
   if (inflater == nullptr)
     return nullptr;
   UninitialisedVector<char> text = text_storage(size);
+  // Another thread maps the text's fresh pages ahead of the inflater, which would otherwise stop at each
+  // (40 ms of the 0.14 s of a fresh 129 MB text); it never writes into them, so the two may meet.
+  std::thread fault([&] { fault_in(text.data(), text.size()); });
   std::size_t used = 0, written = 0;
   const libdeflate_result result = libdeflate_gzip_decompress_ex(
       inflater, compressed.data(), compressed.size(), text.data(), text.size(), &used, &written);
+  fault.join();
   libdeflate_free_decompressor(inflater);
   if (result != LIBDEFLATE_SUCCESS || used != compressed.size() || written != text.size())
     return nullptr;
