@@ -35,8 +35,11 @@ bool FrameSeries::read(Frame &frame) {
       return true;
     }
     if (!text_) {
-      text_.emplace(path, threads_);
+      std::unique_ptr<ByteSource> source =
+          ahead_.valid() && ahead_file_ == file_ ? ahead_.get() : open_file(path);
+      text_.emplace(std::move(source), path, threads_);
       text_->read_types(read_types_);
+      open_ahead(file_ + 1);
     }
     if (text_->next(frame))
       return true;
@@ -44,6 +47,15 @@ bool FrameSeries::read(Frame &frame) {
     ++file_;
   }
   return false;
+}
+
+void FrameSeries::open_ahead(std::size_t file) {
+  // A series of gzip files, one per frame: the next one is inflated while this one is parsed and
+  // analysed (its errors come when it is read, as without).
+  if (threads_ < 2 || file >= paths_.size() || is_vtk_file(paths_[file]))
+    return;
+  ahead_file_ = file;
+  ahead_ = std::async(std::launch::async, [path = paths_[file]] { return open_file(path); });
 }
 
 void FrameSeries::read_types(bool read) {

@@ -2,7 +2,10 @@
 #pragma once
 
 #include "dump_text.h"
+#include "line_reader.h"
 
+#include <future>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,8 +14,9 @@ namespace sinter {
 
 class FrameSeries {
 public:
-  // `threads`: threads for parsing text dumps. Throws InputError when a path does not exist or is a
-  // directory.
+  // `threads`: threads for parsing text dumps; with more than one, the next text file is also opened (a
+  // gzip file inflated) on a thread of its own while one is read. Throws InputError when a path does not
+  // exist or is a directory.
   explicit FrameSeries(std::vector<std::string> paths, unsigned threads = 1);
 
   // Reads the next frame; false after the last. A frame with the step of the one before it (the last
@@ -32,10 +36,14 @@ private:
   bool read(Frame &frame);
   // Whether the frame goes on the series (false: it repeats the last step).
   bool in_order(const Frame &frame);
+  // Starts opening file `file` in the background when it is a text file and there are threads for it.
+  void open_ahead(std::size_t file);
 
   std::vector<std::string> paths_;
   std::size_t file_ = 0;
-  std::optional<TextDumpReader> text_; // open text file, if any
+  std::optional<TextDumpReader> text_;             // open text file, if any
+  std::future<std::unique_ptr<ByteSource>> ahead_; // file ahead_file_, opened in the background
+  std::size_t ahead_file_ = 0;
   std::optional<std::int64_t> last_step_;
   unsigned threads_;
   bool read_types_ = true;

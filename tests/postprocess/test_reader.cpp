@@ -759,6 +759,53 @@ TEST(Series, NamesTheFirstOfSeveralRepeatedSteps) {
   EXPECT_EQ(series.first_repeated(), (dir / "a.dump").string() + ": step 10");
 }
 
+TEST(Series, OpensTheNextFileAheadWithTheSameFramesAndErrors) {
+  // With 2 threads the next text file is opened (a gzip file inflated) while one is read: the same
+  // frames as on one thread, over gzip, plain and cut gzip files, and the cut one's error when it is
+  // reached, after the frames before it.
+  const auto dir = scratch_dir();
+  const std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
+  Frame f = lattice_frame(300, 2, 1, 6);
+  std::vector<std::string> paths;
+  for (int k = 0; k < 4; ++k) {
+    f.step = 10 * k;
+    const std::string text = dump_text({shrunk(f, 1 - 0.01 * k, f.box->lo.data(), 10 * k)}, columns);
+    const std::string name = (dir / ("f" + std::to_string(k) + (k % 2 == 0 ? ".dump.gz" : ".dump"))).string();
+    if (k % 2 == 0)
+      write_gzip(name, text);
+    else
+      write_file(name, text);
+    paths.push_back(name);
+  }
+  const auto read_all = [](const std::vector<std::string> &files, unsigned threads) {
+    FrameSeries series(files, threads);
+    std::vector<Frame> frames;
+    for (Frame g; series.next(g);)
+      frames.push_back(g);
+    return frames;
+  };
+  const std::vector<Frame> one = read_all(paths, 1), two = read_all(paths, 2);
+  ASSERT_EQ(one.size(), 4u);
+  ASSERT_EQ(two.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(two[k].step, static_cast<std::int64_t>(10 * k));
+    EXPECT_EQ(two[k].source, paths[k]);
+    expect_same_particles(one[k], two[k], 0);
+  }
+  const std::string packed = read_file(paths[2]);
+  const std::string cut = (dir / "cut.dump.gz").string();
+  write_file(cut, packed.substr(0, packed.size() / 2));
+  FrameSeries series({paths[0], paths[1], cut, paths[3]}, 2);
+  std::vector<std::int64_t> steps;
+  const std::string message = error_of([&] {
+    for (Frame g; series.next(g);)
+      steps.push_back(g.step);
+  });
+  EXPECT_EQ(steps, (std::vector<std::int64_t>{0, 10}));
+  EXPECT_EQ(message.substr(0, cut.size() + 1), cut + ":");
+  EXPECT_NE(message.find(": read error: unexpected end of file: '"), std::string::npos);
+}
+
 TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
   // Without types, the type column is skipped like an unknown one: its text is not checked.
   const auto dir = scratch_dir();
