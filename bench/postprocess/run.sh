@@ -3,7 +3,7 @@
 # next to plain reading of the same file (cat FILE > /dev/null), for a synthetic 10^6-particle series.
 #
 #   bench/postprocess/run.sh [-b BUILD_DIR] [-n PARTICLES] [-f FRAMES] [-r REPETITIONS] [-w WORK_DIR] [-t THREADS]
-#                            [-o lattice|random|inserted|both|all]
+#                            [-o lattice|random|inserted|both|all] [-z]
 #
 # Defaults: build, 1000000 particles, 4 frames, 5 repetitions, work dir /tmp/sinter-post-bench, threads:
 # sinter-post's default (all cores), both orders. The series (LIGGGHTS-like columns id type x y z ix iy iz
@@ -12,6 +12,8 @@
 # near in the file), in a random order of the lines, or `inserted`: the random order of the positions
 # with the ids 1..N in file order (as LIGGGHTS numbers particles inserted at random places, and writes
 # them with dump_modify sort id). `both` (the default) is lattice and random, `all` adds inserted.
+# -z: the series as one gzip file per frame (`gzip -6`, as LIGGGHTS writes `dump ... post/dump*.gz`),
+# made once next to the plain one; the raw read is then `zcat FILES > /dev/null`.
 # Reports, per order, medians over the repetitions of sinter-post --timing: the first frame (which also
 # sets up the reference and finds its pairs) and the mean of the later frames, the load average before
 # and after, and the ratios of the goals, also over the whole series (and from how many frames on the
@@ -20,13 +22,15 @@
 set -euo pipefail
 
 build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=() orders=(lattice random)
-while getopts "b:n:f:r:w:t:o:" opt; do
+gzip=0
+while getopts "b:n:f:r:w:t:o:z" opt; do
   case $opt in
     b) build=$OPTARG ;; n) particles=$OPTARG ;; f) frames=$OPTARG ;; r) reps=$OPTARG ;; w) work=$OPTARG ;;
     t) threads=(--threads "$OPTARG") ;;
     o) case $OPTARG in both) orders=(lattice random) ;; all) orders=(lattice random inserted) ;;
          *) orders=("$OPTARG") ;; esac ;;
-    *) sed -n '2,19s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    z) gzip=1 ;;
+    *) sed -n '2,21s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
   esac
 done
 post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
@@ -39,15 +43,26 @@ steps=("read+parse" "reference pairs" "map ids" "volume" "variance" "theta" "coo
 measure() { # ORDER
   local order=$1 dump=$work/series_${particles}_${frames}_$1.dump
   [[ -s $dump ]] || { echo "generating $dump ..."; "$gen" "$particles" "$frames" "$dump" 0.99 "$order"; }
-  local per_frame_mb cat_samples="" load_start r step a b
+  local per_frame_mb cat_samples="" load_start r step a b files=("$dump") reader=cat
   per_frame_mb=$(awk -v b="$(stat -c %s "$dump")" -v f="$frames" 'BEGIN {print b / f / 1e6}')
+  if ((gzip)); then # one gzip file per frame, frame_0.dump.gz ...
+    local dir=${dump%.dump}_gz
+    [[ -s $dir/frame_$((frames - 1)).dump.gz ]] || {
+      echo "compressing $dump into $dir ..."
+      mkdir -p "$dir"
+      awk -v d="$dir" '/^ITEM: TIMESTEP/ {if (out) close(out); out = sprintf("%s/frame_%d.dump", d, n++)} {print > out}' "$dump"
+      gzip -6 -f "$dir"/frame_*.dump
+    }
+    files=() reader=zcat
+    for ((r = 0; r < frames; ++r)); do files+=("$dir/frame_$r.dump.gz"); done
+  fi
   declare -A first later
-  cat "$dump" > /dev/null # into the page cache
+  cat "${files[@]}" > /dev/null # into the page cache
   load_start=$(cut -d' ' -f1-3 /proc/loadavg)
   for ((r = 0; r < reps; ++r)); do
-    t0=$(date +%s.%N); cat "$dump" > /dev/null; t1=$(date +%s.%N)
+    t0=$(date +%s.%N); "$reader" "${files[@]}" > /dev/null; t1=$(date +%s.%N)
     cat_samples+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
-    "$post" "$dump" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt"
+    "$post" "${files[@]}" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt"
     for step in "${steps[@]}"; do
       read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt")
       first[$step]+="$a " later[$step]+="$b "
@@ -56,10 +71,12 @@ measure() { # ORDER
 
   local cat_time f l mbs parse parse1 reference1 analysis analysis1
   cat_time=$(median <<< "$cat_samples")
-  printf 'sinter-post benchmark, %s order: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s -> %s\n' \
-    "$order" "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$load_start" "$(cut -d' ' -f1-3 /proc/loadavg)"
+  local files_label=""
+  if ((gzip)); then files_label=", one gzip file per frame"; fi
+  printf 'sinter-post benchmark, %s order%s: %d particles, %d frames of %.0f MB, median of %d runs, %d cores, load %s -> %s\n' \
+    "$order" "$files_label" "$particles" "$frames" "$per_frame_mb" "$reps" "$(nproc)" "$load_start" "$(cut -d' ' -f1-3 /proc/loadavg)"
   printf '  %-26s %12s %14s %10s\n' "seconds per frame" "first frame" "later frames" "MB/s"
-  printf '  %-26s %12s %14.4f %10.0f\n' "cat FILE > /dev/null" "" "$cat_time" \
+  printf '  %-26s %12s %14.4f %10.0f\n' "$reader FILE > /dev/null" "" "$cat_time" \
     "$(awk -v m="$per_frame_mb" -v t="$cat_time" 'BEGIN {print m / t}')"
   for step in "${steps[@]}"; do
     f=$(median <<< "${first[$step]}") l=$(median <<< "${later[$step]}")
