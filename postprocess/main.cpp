@@ -140,15 +140,21 @@ CLI::Validator thread_count() {
 const std::vector<std::pair<std::string, VolumeMethod>> kVolumeMethods{
     {"gyration", VolumeMethod::Gyration}, {"hull", VolumeMethod::Hull}, {"box", VolumeMethod::Box}};
 
+std::optional<VolumeMethod> volume_method_named(const std::string &name) {
+  for (const auto &[known, method] : kVolumeMethods)
+    if (known == name)
+      return method;
+  return std::nullopt;
+}
+
 CLI::Validator volume_method() {
   return CLI::Validator(
       [](const std::string &text) {
+        if (volume_method_named(text))
+          return std::string();
         std::string accepted;
-        for (const auto &entry : kVolumeMethods) {
-          if (entry.first == text)
-            return std::string();
+        for (const auto &entry : kVolumeMethods)
           accepted += (accepted.empty() ? "" : ", ") + entry.first;
-        }
         return "'" + text + "' is not a volume method (accepted: " + accepted + ")";
       },
       "");
@@ -158,6 +164,16 @@ double number_of(const std::string &checked_text) {
   double value = 0;
   sinter::parse_double(checked_text, value);
   return value;
+}
+unsigned thread_count_of(const std::string &checked_text) {
+  long long value = 0;
+  sinter::parse_integer(checked_text, value);
+  return static_cast<unsigned>(value);
+}
+
+// "1 frame", "2 frames".
+std::string frames_text(std::size_t count) {
+  return std::to_string(count) + (count == 1 ? " frame" : " frames");
 }
 
 int run(int argc, char **argv) {
@@ -207,10 +223,8 @@ int run(int argc, char **argv) {
   if (!cutoff_text.empty())
     options.cutoff_factor = number_of(cutoff_text);
   if (!threads_text.empty())
-    options.threads = static_cast<unsigned>(number_of(threads_text));
-  for (const auto &[name, method] : kVolumeMethods)
-    if (name == volume_name)
-      volume = method;
+    options.threads = thread_count_of(threads_text);
+  volume = volume_method_named(volume_name);
 
   const auto start_read = Clock::now();
   sinter::FrameSeries series(dumps, options.threads);
@@ -227,9 +241,8 @@ int run(int argc, char **argv) {
     if (!series.next(frame))
       throw sinter::InputError(dumps.front() + ": no frame has particles");
   if (empty_frames > 0)
-    std::fprintf(
-        stderr, "sinter-post: %zu frame%s without particles skipped; the reference is %s: step %lld\n",
-        empty_frames, empty_frames == 1 ? "" : "s", frame.source.c_str(), static_cast<long long>(frame.step));
+    std::fprintf(stderr, "sinter-post: %s without particles skipped; the reference is %s: step %lld\n",
+                 frames_text(empty_frames).c_str(), frame.source.c_str(), static_cast<long long>(frame.step));
   series.read_types(false);
   t.read += seconds_since(start_read);
 
@@ -289,9 +302,8 @@ int run(int argc, char **argv) {
   }
   progress.clear();
   if (series.repeated_steps() > 0)
-    std::fprintf(stderr, "sinter-post: %zu frame%s skipped for repeating the step before (the first: %s)\n",
-                 series.repeated_steps(), series.repeated_steps() == 1 ? "" : "s",
-                 series.first_repeated().c_str());
+    std::fprintf(stderr, "sinter-post: %s skipped for repeating the step before (the first: %s)\n",
+                 frames_text(series.repeated_steps()).c_str(), series.first_repeated().c_str());
   if (vtk)
     vtk->finish();
   if (csv && !csv->flush())

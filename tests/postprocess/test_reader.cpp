@@ -723,40 +723,34 @@ TEST(Series, ReadsFilesInTurnAndRejectsStepsGoingBack) {
             (dir / "a.dump").string() + ": step 10 comes after step 30; give the dumps in step order");
 }
 
-TEST(Series, SkipsFramesThatRepeatTheStepBeforeThem) {
-  // Two dump commands, one per run, both write the step between the runs.
-  const auto dir = scratch_dir();
-  Frame f = lattice_frame(8, 2, 1, 6);
-  const std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
-  f.step = 10;
-  write_file(dir / "run1.dump", dump_text({f, shrunk(f, 0.9, f.box->lo.data(), 20)}, columns));
-  Frame g = shrunk(f, 0.9, f.box->lo.data(), 20);
-  write_file(dir / "run2.dump", dump_text({g, g, shrunk(f, 0.8, f.box->lo.data(), 30)}, columns));
-  FrameSeries series({(dir / "run1.dump").string(), (dir / "run2.dump").string()});
-  std::vector<std::int64_t> steps;
-  for (Frame h; series.next(h);)
-    steps.push_back(h.step);
-  EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20, 30}));
-  EXPECT_EQ(series.repeated_steps(), 2u);
-  EXPECT_EQ(series.first_repeated(), (dir / "run2.dump").string() + ": step 20");
-}
-
-TEST(Series, NamesTheFirstOfSeveralRepeatedSteps) {
-  // Two different repeated steps: first_repeated() names the first, not the last.
+TEST(Series, SkipsFramesThatRepeatTheStepBeforeThemAndNamesTheFirst) {
+  // Two dump commands, one per run, both write the step between the runs (run1, run2); and two different
+  // repeated steps (a, b), of which first_repeated() names the first, not the last.
   const auto dir = scratch_dir();
   Frame f = lattice_frame(8, 2, 1, 6);
   const std::vector<std::string> columns = {"id", "x", "y", "z", "radius"};
   f.step = 10;
   const Frame g = shrunk(f, 0.9, f.box->lo.data(), 20);
+  write_file(dir / "run1.dump", dump_text({f, g}, columns));
+  write_file(dir / "run2.dump", dump_text({g, g, shrunk(f, 0.8, f.box->lo.data(), 30)}, columns));
   write_file(dir / "a.dump", dump_text({f, f}, columns));
   write_file(dir / "b.dump", dump_text({g, g}, columns));
-  FrameSeries series({(dir / "a.dump").string(), (dir / "b.dump").string()});
-  std::vector<std::int64_t> steps;
-  for (Frame h; series.next(h);)
-    steps.push_back(h.step);
-  EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20}));
-  EXPECT_EQ(series.repeated_steps(), 2u);
-  EXPECT_EQ(series.first_repeated(), (dir / "a.dump").string() + ": step 10");
+  const auto check = [&](const std::vector<std::string> &names, const std::vector<std::int64_t> &steps,
+                         const std::string &first_repeated_file, std::int64_t first_repeated_step) {
+    std::vector<std::string> paths;
+    for (const std::string &name : names)
+      paths.push_back((dir / name).string());
+    FrameSeries series(paths);
+    std::vector<std::int64_t> read;
+    for (Frame h; series.next(h);)
+      read.push_back(h.step);
+    EXPECT_EQ(read, steps) << names.front();
+    EXPECT_EQ(series.repeated_steps(), 2u) << names.front();
+    EXPECT_EQ(series.first_repeated(),
+              (dir / first_repeated_file).string() + ": step " + std::to_string(first_repeated_step));
+  };
+  check({"run1.dump", "run2.dump"}, {10, 20, 30}, "run2.dump", 20);
+  check({"a.dump", "b.dump"}, {10, 20}, "a.dump", 10);
 }
 
 TEST(Series, OpensTheNextFileAheadWithTheSameFramesAndErrors) {
