@@ -390,7 +390,6 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   ref.box = first.box;
   // Left uninitialised by resize: the threads that fill them touch their pages first.
   file_ids_.resize(n);
-  file_radius_.resize(n);
   UninitialisedVector<std::uint32_t> reference_index(n); // of each particle of the first frame
   // The positions with the padding that the search in their order reads.
   for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z})
@@ -401,11 +400,16 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   const double radius0 = first.radius[0];
   const bool equal_radii =
       std::all_of(first.radius.begin(), first.radius.end(), [&](double r) { return r == radius0; });
+  if (equal_radii)
+    equal_radius_ = radius0;
+  else
+    file_radius_.resize(n);
   for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
       const std::uint32_t k = order_[r];
       file_ids_[r] = first.id[r];
-      file_radius_[r] = first.radius[r];
+      if (!equal_radii)
+        file_radius_[r] = first.radius[r];
       reference_index[k] = static_cast<std::uint32_t>(r);
       ref.x[r] = first.x[k];
       ref.y[r] = first.y[k];
@@ -475,7 +479,10 @@ void Analysis::gather(const Frame &frame) {
       return;
     }
     // Radii that did not change (the usual case) are the reference's: one random read less per particle.
-    const bool same_radii = std::equal(frame.radius.begin(), frame.radius.end(), file_radius_.begin());
+    const bool same_radii = equal_radius_
+                                ? std::all_of(frame.radius.begin(), frame.radius.end(),
+                                              [&](double r) { return r == *equal_radius_; })
+                                : std::equal(frame.radius.begin(), frame.radius.end(), file_radius_.begin());
     for (UninitialisedVector<double> *values : {&gx_, &gy_, &gz_})
       values->resize(nref);
     gr_.resize(same_radii ? 0 : nref);

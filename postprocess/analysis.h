@@ -136,7 +136,8 @@ private:
   UninitialisedVector<std::uint32_t> order_;   // first-frame index of each reference particle
   bool identity_order_ = false;                // order_[r] == r
   UninitialisedVector<std::int64_t> file_ids_; // the first frame's ids in its own order
-  UninitialisedVector<double> file_radius_;    // and its radii
+  UninitialisedVector<double> file_radius_;    // and its radii, unless all are equal_radius_
+  std::optional<double> equal_radius_;         // the radius of every particle of the first frame
   IdIndex index_of_id_;                        // id -> reference index
   double mean_radius_ = 0;
   double cutoff_ = 0;         // r_c of the reference neighbours

@@ -764,6 +764,19 @@ TEST(Analysis, MeasuresAndFieldsDoNotDependOnTheOrderOfTheParticles) {
     ASSERT_EQ(grown_shuffled.radius[k], grown.radius[shuffle[k]]);
     EXPECT_EQ(grown_shuffled.coordination[k], grown_in_order.coordination[shuffle[k]]);
   }
+  // Unequal radii, kept in the later frame (the reference's are used) or with one of them changed (the
+  // frame's are), the frames in the same random order.
+  Frame sizes = first, sizes_later = later;
+  for (std::size_t k = 0; k < first.size(); ++k)
+    sizes.radius[k] = sizes_later.radius[k] = 0.9 + 0.1 * static_cast<double>(k % 3);
+  Frame one_grown = sizes_later;
+  one_grown.radius[7] = 1.6;
+  ASSERT_GT(brute_force_coordination(one_grown), brute_force_coordination(sizes_later));
+  for (const Frame *f : {&sizes_later, &one_grown}) {
+    ParticleFields fields;
+    EXPECT_EQ(run(reordered(sizes, shuffle), reordered(*f, shuffle), fields).coordination_mean,
+              brute_force_coordination(*f));
+  }
   // With --intersect, particles missing from the later frame (in another order) are left out of the fields,
   // the others stay in the first frame's order.
   options.intersect = true;
