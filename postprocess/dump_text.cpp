@@ -23,7 +23,28 @@ namespace sinter {
 namespace {
 
 // What an ATOMS column holds.
-enum class Column { Skip, Id, Type, X, Y, Z, Xu, Yu, Zu, Ix, Iy, Iz, Radius, Diameter };
+enum class Column {
+  Skip,
+  Id,
+  Type,
+  X,
+  Y,
+  Z,
+  Xu,
+  Yu,
+  Zu,
+  Xs,
+  Ys,
+  Zs,
+  Xsu,
+  Ysu,
+  Zsu,
+  Ix,
+  Iy,
+  Iz,
+  Radius,
+  Diameter
+};
 
 struct ColumnName {
   std::string_view name;
@@ -37,6 +58,12 @@ constexpr ColumnName kColumns[] = {{"id", Column::Id},
                                    {"xu", Column::Xu},
                                    {"yu", Column::Yu},
                                    {"zu", Column::Zu},
+                                   {"xs", Column::Xs},
+                                   {"ys", Column::Ys},
+                                   {"zs", Column::Zs},
+                                   {"xsu", Column::Xsu},
+                                   {"ysu", Column::Ysu},
+                                   {"zsu", Column::Zsu},
                                    {"ix", Column::Ix},
                                    {"iy", Column::Iy},
                                    {"iz", Column::Iz},
@@ -95,8 +122,9 @@ void skip_section(LineReader &lines) {
 // The plan for reading the atom lines of one frame, made from the ATOMS header.
 struct Layout {
   std::vector<Column> columns;            // one per header name
-  std::array<bool, 3> unwrapped_column{}; // xu/yu/zu read
-  std::array<bool, 3> image_column{};     // ix/iy/iz read (only with x/y/z)
+  std::array<bool, 3> unwrapped_column{}; // xu/yu/zu or xsu/ysu/zsu read
+  std::array<bool, 3> image_column{};     // ix/iy/iz read (only with x/y/z or xs/ys/zs)
+  bool scaled = false;                    // the positions are fractions of the box edges
   bool has_type = false;
   bool has_diameter = false;
   bool images() const { return image_column[0] || image_column[1] || image_column[2]; }
@@ -123,29 +151,52 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
   const auto has = [&](Column c) { return seen[static_cast<int>(c)]; };
   if (!has(Column::Id))
     lines.fail("no 'id' column", line);
-  const Column plain[3] = {Column::X, Column::Y, Column::Z};
-  const Column unwrapped[3] = {Column::Xu, Column::Yu, Column::Zu};
+  // The position along each axis from the first of these that is there: xu, x, xsu, xs (LAMMPS' names).
+  const Column sources[4][3] = {{Column::Xu, Column::Yu, Column::Zu},
+                                {Column::X, Column::Y, Column::Z},
+                                {Column::Xsu, Column::Ysu, Column::Zsu},
+                                {Column::Xs, Column::Ys, Column::Zs}};
   const Column image[3] = {Column::Ix, Column::Iy, Column::Iz};
   const char *const axis = "xyz";
+  Column position[3];
+  int scaled_axes = 0;
   for (int d = 0; d < 3; ++d) {
-    if (!has(plain[d]) && !has(unwrapped[d]))
-      lines.fail(std::string("no '") + axis[d] + "' or '" + axis[d] + "u' column", line);
-    layout.unwrapped_column[d] = has(unwrapped[d]);
+    const auto source = std::find_if(std::begin(sources), std::end(sources),
+                                     [&](const Column(&names)[3]) { return has(names[d]); });
+    if (source == std::end(sources))
+      lines.fail(std::string("no '") + axis[d] + "', '" + axis[d] + "u', '" + axis[d] + "s' or '" + axis[d] +
+                     "su' column",
+                 line);
+    position[d] = (*source)[d];
+    layout.unwrapped_column[d] = source == &sources[0] || source == &sources[2];
+    scaled_axes += source >= &sources[2];
     // Image flags count only along periodic axes (LAMMPS keeps them 0 along the others): skipped there.
-    if (!has(unwrapped[d]) && has(image[d]) && box == nullptr)
+    if (!layout.unwrapped_column[d] && has(image[d]) && box == nullptr)
       lines.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
-    layout.image_column[d] = !has(unwrapped[d]) && has(image[d]) && box->periodic[d];
+    layout.image_column[d] = !layout.unwrapped_column[d] && has(image[d]) && box->periodic[d];
   }
+  // A scaled position needs those along the other axes to be one in a tilted box: all or none.
+  if (scaled_axes != 0 && scaled_axes != 3)
+    lines.fail("the positions mix scaled columns (xs/xsu, ys/ysu, zs/zsu) with unscaled ones (x/xu, y/yu, "
+               "z/zu): give all three of one kind",
+               line);
+  layout.scaled = scaled_axes == 3;
+  if (layout.scaled && box == nullptr)
+    lines.fail("scaled positions xs/xsu, ys/ysu, zs/zsu need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
   if (!has(Column::Radius) && !has(Column::Diameter))
     lines.fail("no 'radius' or 'diameter' column", line);
   layout.has_diameter = !has(Column::Radius);
   layout.has_type = has(Column::Type) && read_types;
-  // Drop what is not used: x when xu is there, image flags of unwrapped axes, diameter next to radius,
-  // types not asked for.
+  // Drop what is not used: the positions of the other kinds (x when xu is there), image flags of unwrapped
+  // axes, diameter next to radius, types not asked for.
   for (Column &c : layout.columns) {
-    for (int d = 0; d < 3; ++d)
-      if ((c == plain[d] && layout.unwrapped_column[d]) || (c == image[d] && !layout.image_column[d]))
+    for (int d = 0; d < 3; ++d) {
+      const bool other_position = std::any_of(std::begin(sources), std::end(sources),
+                                              [&](const Column(&names)[3]) { return c == names[d]; }) &&
+                                  c != position[d];
+      if (other_position || (c == image[d] && !layout.image_column[d]))
         c = Column::Skip;
+    }
     if ((c == Column::Diameter && !layout.has_diameter) || (c == Column::Type && !layout.has_type))
       c = Column::Skip;
   }
@@ -552,16 +603,22 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
         break;
       case Column::X:
       case Column::Xu:
+      case Column::Xs:
+      case Column::Xsu:
         f.kind = Field::Real;
         f.real = frame.x.data();
         break;
       case Column::Y:
       case Column::Yu:
+      case Column::Ys:
+      case Column::Ysu:
         f.kind = Field::Real;
         f.real = frame.y.data();
         break;
       case Column::Z:
       case Column::Zu:
+      case Column::Zs:
+      case Column::Zsu:
         f.kind = Field::Real;
         f.real = frame.z.data();
         break;
@@ -656,14 +713,24 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
   if (layout.has_diameter)
     for (double &r : frame.radius)
       r *= 0.5;
-  if (layout.images()) {
+  // Image flags move a particle by whole box edges, h i with LAMMPS' h = [[lx, xy, xz], [0, ly, yz],
+  // [0, 0, lz]]; scaled positions s (fractions of the edges) become lo + h (s + i).
+  if (layout.images() || layout.scaled) {
     const Box &b = *frame.box;
     const auto flag = [&](int d, std::size_t i) { return image[d].empty() ? 0.0 : double(image[d][i]); };
+    const auto along_edges = [&](const double(&s)[3], double(&r)[3]) {
+      r[0] = s[0] * b.length(0) + s[1] * b.xy + s[2] * b.xz;
+      r[1] = s[1] * b.length(1) + s[2] * b.yz;
+      r[2] = s[2] * b.length(2);
+    };
     for (std::size_t i = 0; i < n; ++i) {
-      const double ix = flag(0, i), iy = flag(1, i), iz = flag(2, i);
-      frame.x[i] += ix * b.length(0) + iy * b.xy + iz * b.xz;
-      frame.y[i] += iy * b.length(1) + iz * b.yz;
-      frame.z[i] += iz * b.length(2);
+      double *const position[3] = {&frame.x[i], &frame.y[i], &frame.z[i]};
+      double shift[3], moved[3];
+      for (int d = 0; d < 3; ++d)
+        shift[d] = layout.scaled ? *position[d] + flag(d, i) : flag(d, i);
+      along_edges(shift, moved);
+      for (int d = 0; d < 3; ++d)
+        *position[d] = layout.scaled ? b.lo[d] + moved[d] : *position[d] + moved[d];
     }
   }
   frame.unwrapped = true;

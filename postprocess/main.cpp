@@ -27,8 +27,9 @@ const char *const kDescription = R"(Agglomeration measures of a sintering DEM ru
 
 DUMP files: LIGGGHTS `dump custom` text (one or many frames per file, gzip too; /dev/stdin) or
 `dump custom/vtk` files (.vtk, .vtp, .vtu; the step is taken from the file name), given in step order.
-Columns by name: id; xu yu zu, or x y z (unwrapped with ix iy iz along periodic axes); radius or
-diameter; type (optional, read from the first frame for the --vtk fields; other columns are skipped).
+Columns by name: id; xu yu zu, or x y z (unwrapped with ix iy iz along periodic axes), or the scaled
+xsu ysu zsu or xs ys zs (fractions of the box edges); radius or diameter; type (optional, read from
+the first frame for the --vtk fields; other columns are skipped).
 Frames without particles before the first with some, and a frame repeating the step of the one before
 it, are skipped with a note on standard error.
 

@@ -102,6 +102,11 @@ std::string dump_text(const std::vector<Frame> &frames, const std::vector<std::s
           append(out, wrap(c[0] - 'x', *u[c[0] - 'x'], false));
         else if (c == "xu" || c == "yu" || c == "zu")
           append(out, *u[c[0] - 'x']);
+        else if (c == "xs" || c == "ys" || c == "zs") // fractions of the box edges
+          append(out,
+                 (wrap(c[0] - 'x', *u[c[0] - 'x'], false) - box.lo[c[0] - 'x']) / box.length(c[0] - 'x'));
+        else if (c == "xsu" || c == "ysu" || c == "zsu")
+          append(out, (*u[c[0] - 'x'] - box.lo[c[0] - 'x']) / box.length(c[0] - 'x'));
         else if (c == "ix" || c == "iy" || c == "iz")
           append(out, static_cast<std::int64_t>(wrap(c[1] - 'x', *u[c[1] - 'x'], true)));
         else if (c == "radius")

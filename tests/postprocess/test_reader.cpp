@@ -321,6 +321,46 @@ TEST(TextReader, UnwrapsWithImageFlagsInPeriodicBoxes) {
   EXPECT_GT(outside, 0); // the test really exercised the image flags
 }
 
+TEST(TextReader, ReadsScaledPositionsWithAndWithoutImageFlags) {
+  // xs ys zs (wrapped, with image flags along the periodic axes) and xsu ysu zsu: lo + s * L.
+  Frame f = lattice_frame(27, 2, 1, 4);
+  Box &box = *f.box;
+  box.periodic = {true, false, true};
+  box.lo = {-2, -3, -4};
+  box.hi = {2, 5, 3};
+  const auto scaled = read_text(dump_text({f}, {"id", "xs", "ys", "zs", "ix", "iy", "iz", "radius"}));
+  const auto unwrapped = read_text(dump_text({f}, {"id", "xsu", "ysu", "zsu", "radius"}));
+  const auto wrapped = read_text(dump_text({f}, {"id", "xs", "ys", "zs", "radius"}));
+  expect_same_particles(scaled[0], f, 1e-13);
+  expect_same_particles(unwrapped[0], f, 1e-13);
+  EXPECT_TRUE(scaled[0].unwrapped);
+  EXPECT_TRUE(unwrapped[0].unwrapped);
+  EXPECT_FALSE(wrapped[0].unwrapped);
+  // Unscaled positions win over scaled ones, as unwrapped ones over wrapped ones.
+  expect_same_particles(read_text(dump_text({f}, {"id", "xs", "xu", "ys", "yu", "zsu", "zu", "radius"}))[0],
+                        f, 0);
+  int outside = 0;
+  for (double x : f.x)
+    outside += x < -2 || x >= 2;
+  EXPECT_GT(outside, 0); // the test really exercised the image flags
+}
+
+TEST(TextReader, ReadsScaledPositionsInTriclinicBoxes) {
+  // The box of UnwrapsTriclinicBoxesWithTilt (lo 0, edges 10, xy = 1, xz = -1, yz = 0.5).
+  const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
+                           "ITEM: BOX BOUNDS xy xz yz pp pp pp\n-1 11 1\n0 10.5 -1\n0 10 0.5\n";
+  const Frame f =
+      read_text(head + "ITEM: ATOMS id xs ys zs ix iy iz radius\n1 0.1 0.2 0.3 1 2 3 0.5\n").at(0);
+  // s + i = (1.1, 2.2, 3.3): x = lx sx + xy sy + xz sz, y = ly sy + yz sz, z = lz sz
+  EXPECT_DOUBLE_EQ(f.x[0], 11 + 2.2 - 3.3);
+  EXPECT_DOUBLE_EQ(f.y[0], 22 + 1.65);
+  EXPECT_DOUBLE_EQ(f.z[0], 33);
+  const Frame u = read_text(head + "ITEM: ATOMS id xsu ysu zsu radius\n1 1.1 2.2 3.3 0.5\n").at(0);
+  EXPECT_DOUBLE_EQ(u.x[0], f.x[0]);
+  EXPECT_DOUBLE_EQ(u.y[0], f.y[0]);
+  EXPECT_DOUBLE_EQ(u.z[0], f.z[0]);
+}
+
 TEST(TextReader, IgnoresImageFlagsAlongNonPeriodicAxes) {
   const Frame f =
       read_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff sm\n0 10\n0 10\n0 "
@@ -640,7 +680,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{HEAD "ITEM: ATOMS type x y z radius\n",
                  "mem:9: no 'id' column: 'ITEM: ATOMS type x y z radius'"},
         BadInput{HEAD "ITEM: ATOMS id x z radius\n",
-                 "mem:9: no 'y' or 'yu' column: 'ITEM: ATOMS id x z radius'"},
+                 "mem:9: no 'y', 'yu', 'ys' or 'ysu' column: 'ITEM: ATOMS id x z radius'"},
+        BadInput{HEAD "ITEM: ATOMS id xs y zsu radius\n",
+                 "mem:9: the positions mix scaled columns (xs/xsu, ys/ysu, zs/zsu) with unscaled ones (x/xu, "
+                 "y/yu, z/zu): give all three of one kind: 'ITEM: ATOMS id xs y zsu radius'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id xs ys zs radius\n",
+                 "mem:5: scaled positions xs/xsu, ys/ysu, zs/zsu need ITEM: BOX BOUNDS before ITEM: ATOMS: "
+                 "'ITEM: ATOMS id xs ys zs radius'"},
         BadInput{HEAD "ITEM: ATOMS id x y z\n",
                  "mem:9: no 'radius' or 'diameter' column: 'ITEM: ATOMS id x y z'"},
         BadInput{HEAD "ITEM: ATOMS id x y z x radius\n",
