@@ -122,6 +122,7 @@ void skip_section(LineReader &lines) {
 // The plan for reading the atom lines of one frame, made from the ATOMS header.
 struct Layout {
   std::vector<Column> columns;            // one per header name
+  std::vector<std::string> names;         // the header names
   std::array<bool, 3> unwrapped_column{}; // xu/yu/zu or xsu/ysu/zsu read
   std::array<bool, 3> image_column{};     // ix/iy/iz read (only with x/y/z or xs/ys/zs)
   bool scaled = false;                    // the positions are fractions of the box edges
@@ -141,6 +142,7 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
     if (std::find(all.begin(), all.end(), name) != all.end())
       lines.fail("duplicate column '" + std::string(name) + "'", line);
     all.push_back(name);
+    layout.names.emplace_back(name);
     Column c = Column::Skip;
     for (const auto &known : kColumns)
       if (known.name == name)
@@ -312,6 +314,7 @@ struct Field {
   enum Kind { Skip, Id, Int, Real, Positive } kind = Skip;
   std::size_t column = 0; // of the first column (from 0)
   std::size_t count = 1;  // columns skipped
+  std::string_view name;  // in the header
   std::int64_t *id = nullptr;
   int *integer = nullptr;
   double *real = nullptr;
@@ -503,13 +506,29 @@ private:
         if (p == nullptr)
           fail(line, number,
                "bad value '" + std::string(token, field_end(token, limit)) + "' in column " +
-                   std::to_string(f.column + k + 1));
+                   std::to_string(f.column + k + 1) + " (" + std::string(f.name) +
+                   "; accepted: " + accepted(f.kind) + ")");
       }
     }
     p = skip_blanks(p);
     if (!at_line_end(p))
       fail(line, number, "more than " + std::to_string(columns_) + " columns");
     return p + (*p == '\r' ? 2 : 1);
+  }
+
+  // What a field of kind `kind` takes, for the error messages.
+  static const char *accepted(Field::Kind kind) {
+    switch (kind) {
+    case Field::Id:
+    case Field::Int:
+      return "an integer";
+    case Field::Positive:
+      return "a number > 0";
+    case Field::Skip:
+    case Field::Real:
+      break;
+    }
+    return "a finite number";
   }
 
   [[noreturn]] void fail(const char *line, std::size_t number, const std::string &what) const {
@@ -586,6 +605,7 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
     for (std::size_t c = 0; c < ncolumns; ++c) {
       Field f;
       f.column = c;
+      f.name = layout.names[c];
       switch (layout.columns[c]) {
       case Column::Skip:
         if (!result.empty() && result.back().kind == Field::Skip) {

@@ -192,15 +192,16 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
       "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id radius x y z\n"
       "1 0.5 0 0 0\n2 0.5\v 0 0 0\n";
   EXPECT_EQ(error_of([&] { read_text(vertical_tab); }),
-            "mem:7: bad value '0.5\v' in column 2: '2 0.5\v 0 0 0'");
+            "mem:7: bad value '0.5\v' in column 2 (radius; accepted: a number > 0): '2 0.5\v 0 0 0'");
   // A bad text after a run of good ones is still read, and reported.
   std::string bad = head + "id x y z radius\n";
   for (std::size_t k = 1; k < n; ++k)
     bad += std::to_string(k) + " 0 0 0 1e-05\n";
   bad += std::to_string(n) + " 0 0 0 1e-05x\n";
-  EXPECT_EQ(error_of([&] { read_text(bad); }), "mem:" + std::to_string(n + 5) +
-                                                   ": bad value '1e-05x' in column 5: '" + std::to_string(n) +
-                                                   " 0 0 0 1e-05x'");
+  EXPECT_EQ(error_of([&] { read_text(bad); }),
+            "mem:" + std::to_string(n + 5) +
+                ": bad value '1e-05x' in column 5 (radius; accepted: a number > 0): '" + std::to_string(n) +
+                " 0 0 0 1e-05x'");
 }
 
 TEST(ParseNumber, IntegersAgreeWithFromChars) {
@@ -495,7 +496,8 @@ TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
                   message)
             << threads << " threads, streamed " << streamed;
   };
-  expect_error("mem:70010: bad value '-2' in column 9: '1 1 0 0 0 0 0 0 -2'");
+  expect_error(
+      "mem:70010: bad value '-2' in column 9 (radius; accepted: a number > 0): '1 1 0 0 0 0 0 0 -2'");
   // One more in the first part of every split: it wins over the later parts.
   replace_line(20010, "1 1 0 0 0 0 0 0 1 1");
   expect_error("mem:20010: more than 9 columns: '1 1 0 0 0 0 0 0 1 1'");
@@ -696,13 +698,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1 7\n",
                  "mem:10: more than 5 columns: '1 0 0 0 1 7'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0x 0 1\n",
-                 "mem:10: bad value '0x' in column 3: '1 0 0x 0 1'"},
+                 "mem:10: bad value '0x' in column 3 (y; accepted: a finite number): '1 0 0x 0 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1.5 0 0 0 1\n",
-                 "mem:10: bad value '1.5' in column 1: '1.5 0 0 0 1'"},
+                 "mem:10: bad value '1.5' in column 1 (id; accepted: an integer): '1.5 0 0 0 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 -1\n",
-                 "mem:10: bad value '-1' in column 5: '1 0 0 0 -1'"},
+                 "mem:10: bad value '-1' in column 5 (radius; accepted: a number > 0): '1 0 0 0 -1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 nan 1\n",
-                 "mem:10: bad value 'nan' in column 4: '1 0 0 nan 1'"},
+                 "mem:10: bad value 'nan' in column 4 (z; accepted: a finite number): '1 0 0 nan 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\n",
                  "mem:10: unexpected end of file: ITEM: ATOMS announced 2 atoms, found 1: ''"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\nITEM: TIMESTEP\n",
@@ -857,7 +859,8 @@ TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
   FrameSeries all({path});
   ASSERT_TRUE(all.next(g));
   EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
-  EXPECT_EQ(error_of([&] { all.next(g); }), path + ":13: bad value 'abc' in column 2: '1 abc 0 0 0 1'");
+  EXPECT_EQ(error_of([&] { all.next(g); }),
+            path + ":13: bad value 'abc' in column 2 (type; accepted: an integer): '1 abc 0 0 0 1'");
   FrameSeries first_only({path});
   ASSERT_TRUE(first_only.next(g));
   EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
