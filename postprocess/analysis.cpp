@@ -1,6 +1,7 @@
 #include "analysis.h"
 
 #include "cpu.h"
+#include "format.h"
 #include "parallel.h"
 #include "volume.h"
 
@@ -428,13 +429,24 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
   const Box *box = periodic_box(ref.box);
-  // The reference is in the order of the search's cells: in a free compact they serve again.
+  // The reference is in the order of the search's cells: in a free compact they serve again. Too many
+  // pairs name the option that sets the cutoff.
+  const auto reference_pairs = [&](const auto &find) {
+    return in_frame(first, [&] {
+      try {
+        return find();
+      } catch (const TooManyPairs &e) {
+        throw InputError(std::string(e.what()) + ": --cutoff " + format_number(options.cutoff_factor) +
+                         " mean radii (" + format_number(cutoff_) + ") is too large");
+      }
+    });
+  };
   if (cells && box == nullptr) {
-    neighbours_ = in_frame(
-        first, [&] { return find_sorted_neighbours(points, std::move(*cells), cutoff_, options.threads); });
+    neighbours_ = reference_pairs(
+        [&] { return find_sorted_neighbours(points, std::move(*cells), cutoff_, options.threads); });
   } else {
     cells.reset();
-    neighbours_ = search(first, points, box, cutoff_, options.threads);
+    neighbours_ = reference_pairs([&] { return find_neighbours(points, box, cutoff_, options.threads); });
   }
   volume0_ = volume(first, points, gyration0_);
   // The variance sums are taken about a value near the mean distance, which keeps them well conditioned:

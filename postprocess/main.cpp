@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -321,6 +322,10 @@ int main(int argc, char **argv) {
     return run(argc, argv);
   } catch (const sinter::InputError &e) {
     std::cerr << e.what() << '\n';
+  } catch (const std::bad_alloc &) {
+    std::cerr
+        << "sinter-post: out of memory: the frames and their neighbour pairs need more than there is (a "
+           "smaller --cutoff finds fewer pairs)\n";
   } catch (const std::exception &e) {
     std::cerr << "sinter-post: " << e.what() << '\n';
   }

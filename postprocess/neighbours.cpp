@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -151,9 +152,13 @@ void check_particle_count(std::size_t particles) {
   if (particles >= UINT32_MAX)
     throw InputError("too many particles for the neighbour search: " + std::to_string(particles));
 }
+TooManyPairs too_many_pairs(const std::string &pairs) {
+  return TooManyPairs(pairs + " neighbour pairs within the cutoff: more than the " +
+                      std::to_string(UINT32_MAX) + " the lists hold");
+}
 void check_pair_count(std::size_t pairs) {
   if (pairs >= UINT32_MAX)
-    throw InputError("too many neighbour pairs for the search: more than " + std::to_string(UINT32_MAX));
+    throw too_many_pairs("over " + std::to_string(UINT32_MAX));
 }
 
 // Runs query(i, found, room) for every particle i on `threads` threads; a call writes the particles
@@ -168,25 +173,44 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
   NeighbourLists lists;
   lists.first.resize(n + 1);
   std::vector<UninitialisedVector<std::uint32_t>> parts(threads); // the neighbours found by each thread
+  std::atomic<std::size_t> found_by_all{0}; // those of all threads, as far as each has added its own
+  std::atomic<bool> failed{false};          // a thread has thrown: the others stop too
   for_each_range(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    const auto fail = [&](const TooManyPairs &error) {
+      failed = true;
+      throw error;
+    };
     std::vector<std::uint32_t> found;
     UninitialisedVector<std::uint32_t> &part = parts[t];
-    std::size_t used = 0;
+    std::size_t used = 0, added = 0;
     const auto room = [&](std::size_t entries) {
-      if (used + entries > part.size())
+      if (used + entries > part.size()) {
+        // Before a part grows, all the pairs found so far must fit in the lists: a cutoff far too large
+        // stops here, not once the memory is gone.
+        if ((found_by_all += used - added) + entries >= UINT32_MAX)
+          fail(too_many_pairs("over " + std::to_string(UINT32_MAX)));
+        added = used;
         part.resize(used + entries + kRoom);
+      }
       return part.data() + used;
     };
     const std::size_t probe = begin + (end - begin) / 64;
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = begin; i < end && !failed.load(std::memory_order_relaxed); ++i) {
       // Room for the neighbours of this thread (and for thread 0, whose part becomes the whole list,
       // those of all), from those of its first queries and then some (pages that stay unused are never
       // touched): saves the copies of a vector that grows by doubling.
-      if (i == probe && probe > begin)
-        part.reserve(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2);
+      if (i == probe && probe > begin) {
+        // Far too many pairs projected from those of the first queries (twice the most the lists hold)
+        // stop the search before it takes the memory and time they need.
+        const double projected =
+            static_cast<double>(used) * static_cast<double>(n) / static_cast<double>(probe - begin);
+        if (projected >= 2.0 * UINT32_MAX)
+          fail(too_many_pairs("about " + format_number(round_to_significant(projected, 2))));
+        part.reserve(
+            std::min<std::size_t>(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2, UINT32_MAX));
+      }
       lists.first[i] = static_cast<std::uint32_t>(used); // within the part, shifted below
       used += query(static_cast<std::uint32_t>(i), found, room);
-      check_pair_count(used);
     }
     part.resize(used);
   });

@@ -12,6 +12,11 @@
 
 namespace sinter {
 
+// More pairs within the cutoff than the lists hold (they index them with 32 bits).
+struct TooManyPairs : InputError {
+  using InputError::InputError;
+};
+
 // Particle centres as three arrays of equal length.
 struct Points {
   const double *x = nullptr;

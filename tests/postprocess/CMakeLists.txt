@@ -136,3 +136,10 @@ if(SCRIPT_COMMAND)
                        FAIL_REGULAR_EXPRESSION "simple.dump.\\[Ksinter-post: 1 frame skipped"
                        PASS_REGULAR_EXPRESSION "1 frame skipped for repeating")
 endif()
+
+# Memory running out (here under a 1.5 GB address-space limit: the 4.5e8 pairs of 30 000 particles within
+# a cutoff of 1000 radii take 1.8 GB) is a message naming what takes it, not a crash.
+add_test(NAME postprocess.out_of_memory
+         COMMAND bash -c "$<TARGET_FILE:sinter-post-gen> 30000 1 '${out}/oom.dump' 1 random > /dev/null && ulimit -v 1500000 && $<TARGET_FILE:sinter-post> '${out}/oom.dump' --cutoff 1000 --csv /dev/null; echo \"status $?\"")
+set_tests_properties(postprocess.out_of_memory PROPERTIES LABELS postprocess
+                     PASS_REGULAR_EXPRESSION "sinter-post: out of memory: the frames and their neighbour pairs need more than there is \\(a smaller --cutoff finds fewer pairs\\)\nstatus 1")

@@ -14,6 +14,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <regex>
 
 namespace sinter::test {
 namespace {
@@ -544,6 +545,24 @@ TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
   options.volume = VolumeMethod::Box;
   EXPECT_EQ(error_of([&] { Analysis a(f, options); }),
             "f.vtp: step 0: --volume box needs the box bounds, which this frame lacks");
+}
+
+TEST(Analysis, StopsEarlyWhenTheCutoffGivesMorePairsThanTheListsHold) {
+  // 100 000 particles of radius 1 within a cube of edge 100, a cutoff of 1000 radii: all ~5e9 pairs, more
+  // than the 2^32 - 1 that 32-bit lists hold, projected from the first queries on every thread count.
+  Frame f = lattice_frame(100000, 2, 1, 5);
+  f.source = "big.dump";
+  AnalysisOptions options;
+  options.cutoff_factor = 1000;
+  for (unsigned threads : {1u, 2u}) {
+    options.threads = threads;
+    const std::string error = error_of([&] { Analysis a(f, options); });
+    EXPECT_TRUE(
+        std::regex_match(error, std::regex("big\\.dump: step 0: about [0-9.e+]+ neighbour pairs within the "
+                                           "cutoff: more than the 4294967295 the lists hold: --cutoff 1000 "
+                                           "mean radii \\(1000\\) is too large")))
+        << error;
+  }
 }
 
 TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
