@@ -372,29 +372,35 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   // then read positions from the cache whatever the order of the dump (LIGGGHTS numbers particles as they
   // were inserted, at random places).
   const Points first_points{first.x.data(), first.y.data(), first.z.data(), n};
+  Reference &ref = reference_;
+  ref.box = first.box;
+  // Left uninitialised by resize: the threads that fill them touch their pages first. The positions
+  // have the padding that the search in their order reads.
+  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z})
+    resize_padded(*values, n);
+  UninitialisedVector<std::uint32_t> reference_index(n); // of each particle of the first frame
+  const CellOrder sorted{ref.x.data(), ref.y.data(), ref.z.data(), reference_index.data()};
   std::optional<Binning> cells =
-      in_frame(first, [&] { return search_cells(first_points, cutoff_, options.threads); });
+      in_frame(first, [&] { return search_cells(first_points, cutoff_, options.threads, sorted); });
   // Points too sparse for the grid (outliers) may still fill cubes of r_c, which give an order in space.
   std::optional<Binning> cubes =
-      cells ? std::nullopt : Binning::make(first_points, {cutoff_, cutoff_, cutoff_}, options.threads);
+      cells ? std::nullopt
+            : Binning::make(first_points, {cutoff_, cutoff_, cutoff_}, options.threads, sorted);
   if (std::optional<Binning> &binned = cells ? cells : cubes) {
     order_ = std::move(binned->point);
   } else {
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), 0u);
+    std::iota(reference_index.begin(), reference_index.end(), 0u);
+    std::copy(first.x.begin(), first.x.end(), ref.x.begin());
+    std::copy(first.y.begin(), first.y.end(), ref.y.begin());
+    std::copy(first.z.begin(), first.z.end(), ref.z.begin());
   }
   cubes.reset();
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
     identity_order_ = order_[r] == r;
-  Reference &ref = reference_;
-  ref.box = first.box;
-  // Left uninitialised by resize: the threads that fill them touch their pages first.
   file_ids_.resize(n);
-  UninitialisedVector<std::uint32_t> reference_index(n); // of each particle of the first frame
-  // The positions with the padding that the search in their order reads.
-  for (UninitialisedVector<double> *values : {&ref.x, &ref.y, &ref.z})
-    resize_padded(*values, n);
   ref.radius.resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
   // Equal spheres (the usual case) need no reads of their radii in the reference order.
@@ -411,14 +417,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
       file_ids_[r] = first.id[r];
       if (!equal_radii)
         file_radius_[r] = first.radius[r];
-      reference_index[k] = static_cast<std::uint32_t>(r);
-      ref.x[r] = first.x[k];
-      ref.y[r] = first.y[k];
-      ref.z[r] = first.z[k];
-      if (equal_radii)
-        ref.radius[r] = radius0;
-      else
-        ref.radius[r] = first.radius[k];
+      ref.radius[r] = equal_radii ? radius0 : first.radius[k];
       if (!first.type.empty())
         ref.type[r] = first.type[k];
     }

@@ -12,6 +12,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -163,9 +164,11 @@ void check_pair_count(std::size_t pairs) {
 
 // Runs query(i, found, room) for every particle i on `threads` threads; a call writes the particles
 // j > i paired with particle i to room(c), where it may write c entries (c its choice; `found` is a
-// buffer of each thread it may use), and returns their number. Returns them as neighbour lists.
+// buffer of each thread it may use), and returns their number. Returns them as neighbour lists, whose
+// entries take over `storage` (its capacity).
 template <class Query>
-NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &query) {
+NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &query,
+                                  UninitialisedVector<std::uint32_t> storage = {}) {
   // Neighbours are written through a pointer into room made ahead, kRoom at a time: push_back would store
   // the vector's end after every one.
   constexpr std::size_t kRoom = 1 << 15;
@@ -173,6 +176,8 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
   NeighbourLists lists;
   lists.first.resize(n + 1);
   std::vector<UninitialisedVector<std::uint32_t>> parts(threads); // the neighbours found by each thread
+  storage.clear();
+  parts[0] = std::move(storage);
   std::atomic<std::size_t> found_by_all{0}; // those of all threads, as far as each has added its own
   std::atomic<bool> failed{false};          // a thread has thrown: the others stop too
   for_each_range(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
@@ -346,41 +351,39 @@ public:
   Grid &operator=(Grid &&) = default;
 
   // The points binned into the grid's cells, edges cutoff / kSplit[d] (see search_cells).
-  static std::optional<Binning> bin(const Points &points, double cutoff, unsigned threads) {
+  static std::optional<Binning> bin(const Points &points, double cutoff, unsigned threads,
+                                    const CellOrder &out) {
     const double edges[3] = {cutoff / kSplit[0], cutoff / kSplit[1], cutoff / kSplit[2]};
-    return Binning::make(points, edges, threads);
+    return Binning::make(points, edges, threads, out);
   }
 
   // Empty when the points fill their bounding box too sparsely for a grid (far outliers): then the
   // kd-tree is the better search.
   static std::optional<Grid> make(const Cloud &cloud, double cutoff, unsigned threads) {
-    std::optional<Binning> bins = bin(cloud.points, cutoff, threads);
-    if (!bins)
-      return std::nullopt;
     Grid g;
-    g.bins_ = std::move(*bins);
-    const Points &p = cloud.points;
-    const std::size_t count = p.n;
+    const std::size_t count = cloud.points.n;
     // Left uninitialised (their pages are first touched by the threads that fill them), but for the
     // kSortedPadding more read by near_avx2 beyond the last range.
     for (UninitialisedVector<double> *coordinate : {&g.x_, &g.y_, &g.z_})
       resize_padded(*coordinate, count);
+    std::optional<Binning> bins = bin(cloud.points, cutoff, threads, {g.x_.data(), g.y_.data(), g.z_.data()});
+    if (!bins)
+      return std::nullopt;
+    g.bins_ = std::move(*bins);
     resize_padded(g.owner_, count);
     threads = useful_threads(count, threads);
     for_each_range(count, threads, [&](unsigned, std::size_t begin, std::size_t end) {
-      for (std::size_t slot = begin; slot < end; ++slot) {
-        const std::uint32_t k = g.bins_.point[slot];
-        g.x_[slot] = p.x[k];
-        g.y_[slot] = p.y[k];
-        g.z_[slot] = p.z[k];
-        g.owner_[slot] = cloud.owner(k);
-      }
+      for (std::size_t slot = begin; slot < end; ++slot)
+        g.owner_[slot] = cloud.owner(g.bins_.point[slot]);
     });
     g.bins_.point = {}; // the order is in the point arrays now
     g.points_ = {g.x_.data(), g.y_.data(), g.z_.data(), g.owner_.data()};
     g.find_window_highest(threads);
     return g;
   }
+
+  // The storage the binning used, for the neighbour lists.
+  UninitialisedVector<std::uint32_t> take_scratch() { return std::move(bins_.scratch); }
 
   // The grid of points that are in the order of `cells` already (see find_sorted_neighbours): their own
   // arrays, each point its own particle; it is searched with find<true>.
@@ -460,7 +463,8 @@ private:
 
 } // namespace
 
-std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], unsigned threads) {
+std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], unsigned threads,
+                                     const CellOrder &out) {
   constexpr double kMargin = 1e-6;
   constexpr double kMaxCellsPerAxis = 1 << 21;
   Binning b;
@@ -502,48 +506,101 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
   if (cells > 8.0 * static_cast<double>(count) + 4096 || cells >= UINT32_MAX)
     return std::nullopt;
   const auto ncells = static_cast<std::size_t>(cells);
-  UninitialisedVector<std::uint32_t> cell(count);
-  std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next slot in every cell
+  // A stable counting sort in two passes, both of which read and write memory in order but for the ends
+  // of the buckets, few enough to stay in the cache (sorting straight into the cells reads the points at
+  // random, memory latency for every one in a dump in random order). First the points go to buckets of
+  // 2^shift consecutive cells, as records with their coordinates, each thread's run of points after those
+  // of the threads before it; then the threads sort runs of buckets, each small enough for the cache,
+  // by cell into the output arrays.
+  constexpr std::size_t kBuckets = 512;
+  struct Record {
+    double x, y, z;
+    std::uint32_t point, cell;
+  };
+  static_assert(sizeof(Record) % sizeof(std::uint32_t) == 0);
+  int shift = 0;
+  while ((ncells - 1) >> shift >= kBuckets)
+    ++shift;
+  const std::size_t buckets = ((ncells - 1) >> shift) + 1;
+  std::vector<std::vector<std::uint32_t>> next(threads); // of each thread: its next record in every bucket
   for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-    next[t].assign(ncells, 0);
+    next[t].assign(buckets, 0);
     for (std::size_t k = begin; k < end; ++k) {
       const double r[3] = {p.x[k], p.y[k], p.z[k]};
-      cell[k] = static_cast<std::uint32_t>(b.cell_of(r));
-      ++next[t][cell[k]];
+      ++next[t][static_cast<std::size_t>(b.cell_of(r)) >> shift];
     }
   });
-  // The slots, cell by cell and within a cell thread by thread: each thread takes a run of cells, whose
-  // first slot follows the points of the runs before it.
-  b.start.resize(ncells + 1);
-  std::vector<std::uint32_t> run_first(threads + 1, 0);
-  for_each_range(ncells, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-    std::uint32_t points_in_run = 0;
-    for (std::size_t c = begin; c < end; ++c)
-      for (const std::vector<std::uint32_t> &slots : next)
-        points_in_run += slots[c];
-    run_first[t + 1] = points_in_run;
-  });
-  std::partial_sum(run_first.begin(), run_first.end(), run_first.begin());
-  for_each_range(ncells, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-    std::uint32_t placed = run_first[t];
-    for (std::size_t c = begin; c < end; ++c) {
-      b.start[c] = placed;
-      for (std::vector<std::uint32_t> &slots : next)
-        placed += std::exchange(slots[c], placed);
-    }
-  });
-  b.start[ncells] = run_first[threads];
-  b.point.resize(count);
+  std::vector<std::uint32_t> bucket_start(buckets + 1);
+  std::uint32_t placed = 0;
+  for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
+    bucket_start[bucket] = placed;
+    for (std::vector<std::uint32_t> &records : next)
+      placed += std::exchange(records[bucket], placed);
+  }
+  bucket_start[buckets] = placed;
+  // The records, copied in and out as bytes, in storage that the neighbour lists take over: room for the
+  // ~9 pairs per particle of a dense packing at the default cutoff, reserved 1.5 times.
+  constexpr std::size_t kRecordEntries = sizeof(Record) / sizeof(std::uint32_t), kListEntries = 16;
+  b.scratch.reserve(count * std::max(kRecordEntries, kListEntries));
+  b.scratch.resize(count * kRecordEntries);
+  auto *const records = reinterpret_cast<unsigned char *>(b.scratch.data());
   for_each_range(count, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k)
-      b.point[next[t][cell[k]]++] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = begin; k < end; ++k) {
+      const double r[3] = {p.x[k], p.y[k], p.z[k]};
+      const auto cell = static_cast<std::uint32_t>(b.cell_of(r));
+      const Record record{r[0], r[1], r[2], static_cast<std::uint32_t>(k), cell};
+      std::memcpy(records + sizeof(Record) * next[t][cell >> shift]++, &record, sizeof record);
+    }
   });
+  b.start.resize(ncells + 1);
+  b.point.resize(count);
+  // Runs of buckets with about equal numbers of points.
+  std::vector<std::size_t> first_bucket(threads + 1, buckets);
+  for (unsigned t = 0; t < threads; ++t)
+    first_bucket[t] = static_cast<std::size_t>(
+        std::lower_bound(bucket_start.begin(), bucket_start.end(), count * t / threads) -
+        bucket_start.begin());
+  const std::size_t bucket_cells = std::min(ncells, std::size_t{1} << shift);
+  run_on_threads(threads, [&](unsigned t) {
+    std::vector<std::uint32_t> slot(bucket_cells); // the next slot of each cell of the bucket
+    for (std::size_t bucket = first_bucket[t]; bucket < first_bucket[t + 1]; ++bucket) {
+      const std::size_t first_cell = bucket << shift,
+                        cells_in_bucket = std::min(ncells - first_cell, bucket_cells);
+      const unsigned char *const from = records + sizeof(Record) * bucket_start[bucket],
+                                 *const to = records + sizeof(Record) * bucket_start[bucket + 1];
+      const auto read = [](const unsigned char *at) {
+        Record record;
+        std::memcpy(&record, at, sizeof record);
+        return record;
+      };
+      std::fill_n(slot.begin(), cells_in_bucket, 0);
+      for (const unsigned char *at = from; at < to; at += sizeof(Record))
+        ++slot[read(at).cell - first_cell];
+      std::uint32_t next_slot = bucket_start[bucket];
+      for (std::size_t c = 0; c < cells_in_bucket; ++c) {
+        b.start[first_cell + c] = next_slot;
+        next_slot += std::exchange(slot[c], next_slot);
+      }
+      for (const unsigned char *at = from; at < to; at += sizeof(Record)) {
+        const Record record = read(at);
+        const std::uint32_t s = slot[record.cell - first_cell]++;
+        out.x[s] = record.x;
+        out.y[s] = record.y;
+        out.z[s] = record.z;
+        b.point[s] = record.point;
+        if (out.slot != nullptr)
+          out.slot[record.point] = s;
+      }
+    }
+  });
+  b.start[ncells] = static_cast<std::uint32_t>(count);
   return b;
 }
 
-std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads) {
+std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads,
+                                    const CellOrder &out) {
   check_particle_count(points.n);
-  return Grid::bin(points, cutoff, threads);
+  return Grid::bin(points, cutoff, threads, out);
 }
 
 NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, double cutoff, unsigned threads) {
@@ -551,13 +608,16 @@ NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, doubl
     throw std::logic_error("find_sorted_neighbours: the cells hold " +
                            std::to_string(cells.start.empty() ? 0 : cells.start.back()) + " points, not " +
                            std::to_string(points.n));
+  UninitialisedVector<std::uint32_t> storage = std::move(cells.scratch);
   const Grid grid = Grid::sorted(points, std::move(cells));
   const double radius2 = cutoff * cutoff;
-  return collect_neighbours(points.n, threads,
-                            [&, near = near_kernel<true>()](std::uint32_t i, auto &, auto &room) {
-                              const double q[3] = {points.x[i], points.y[i], points.z[i]};
-                              return grid.find<true>(q, i, radius2, near, room);
-                            });
+  return collect_neighbours(
+      points.n, threads,
+      [&, near = near_kernel<true>()](std::uint32_t i, auto &, auto &room) {
+        const double q[3] = {points.x[i], points.y[i], points.z[i]};
+        return grid.find<true>(q, i, radius2, near, room);
+      },
+      std::move(storage));
 }
 
 NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads) {
@@ -566,11 +626,13 @@ NeighbourLists find_neighbours(const Points &points, const Box *box, double cuto
   check_particle_count(points.n);
   const Cloud cloud = make_cloud(points, box, cutoff);
   const double radius2 = cutoff * cutoff;
-  if (const std::optional<Grid> grid = Grid::make(cloud, cutoff, threads))
-    return collect_neighbours(points.n, threads,
-                              [&, near = near_kernel<false>()](std::uint32_t i, auto &, auto &room) {
-                                return grid->find<false>(cloud.point(i).data(), i, radius2, near, room);
-                              });
+  if (std::optional<Grid> grid = Grid::make(cloud, cutoff, threads))
+    return collect_neighbours(
+        points.n, threads,
+        [&, near = near_kernel<false>()](std::uint32_t i, auto &, auto &room) {
+          return grid->find<false>(cloud.point(i).data(), i, radius2, near, room);
+        },
+        grid->take_scratch());
   const Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32));
   const nanoflann::SearchParams params(32, 0, false);
   return collect_neighbours(points.n, threads,

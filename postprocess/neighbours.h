@@ -36,21 +36,32 @@ struct NeighbourLists {
   std::size_t pairs() const { return neighbour.size(); }
 };
 
+// Where Binning::make writes the points in the order of its cells: their coordinates (n entries each)
+// and, unless null, the slot of each point (slot[k] = s for point[s] = k).
+struct CellOrder {
+  double *x = nullptr;
+  double *y = nullptr;
+  double *z = nullptr;
+  std::uint32_t *slot = nullptr;
+};
+
 // Points binned into a uniform grid of cells of edges edge[d] (a little more) over their bounding box:
-// the cells in row-major order (x fastest), the points of each cell in increasing order (a stable
-// counting sort on up to `threads` threads, each with a contiguous run of points: each counts its points
-// in every cell; a cell's points start after those of the cells before it and, within the cell, those of
-// a thread after those of the threads before it). The same for any number of threads.
+// the cells in row-major order (x fastest), the points of each cell in increasing order. The same for
+// any number of threads.
 struct Binning {
   double lo[3] = {0, 0, 0};
   double inverse[3] = {0, 0, 0}; // cells per length
   std::ptrdiff_t dims[3] = {1, 1, 1};
   UninitialisedVector<std::uint32_t> start; // first slot of each cell, then the point count
   UninitialisedVector<std::uint32_t> point; // the point in each slot
+  // Storage the sort used, its pages touched, with room for the neighbour lists of a dense packing,
+  // which find_sorted_neighbours takes over (fresh pages cost more than the sort).
+  UninitialisedVector<std::uint32_t> scratch;
 
-  // Empty when the points fill their bounding box too sparsely (more than 8 cells per point, e.g. with
-  // far outliers).
-  static std::optional<Binning> make(const Points &p, const double (&edge)[3], unsigned threads);
+  // The points binned, their coordinates written to `out` in the order of the cells. Empty when the
+  // points fill their bounding box too sparsely (more than 8 cells per point, e.g. with far outliers).
+  static std::optional<Binning> make(const Points &p, const double (&edge)[3], unsigned threads,
+                                     const CellOrder &out);
 
   std::ptrdiff_t coordinate(const double *p, int d) const {
     return std::min(dims[d] - 1, static_cast<std::ptrdiff_t>((p[d] - lo[d]) * inverse[d]));
@@ -61,10 +72,11 @@ struct Binning {
 };
 
 // The points binned into the cells of the grid in which find_neighbours looks for pairs closer than
-// `cutoff` (edges cutoff / 4 along x and cutoff across); point[k] is then an order in which near points
-// are near. Empty when the points are too sparse for the grid (find_neighbours then takes a kd-tree, but
-// for the particles of a periodic box with their images).
-std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads);
+// `cutoff` (edges cutoff / 4 along x and cutoff across), written to `out` in that order; point[k] is then
+// an order in which near points are near. Empty when the points are too sparse for the grid
+// (find_neighbours then takes a kd-tree, but for the particles of a periodic box with their images).
+std::optional<Binning> search_cells(const Points &points, double cutoff, unsigned threads,
+                                    const CellOrder &out);
 
 // How many entries beyond the last point find_sorted_neighbours reads (and ignores) in each point array.
 inline constexpr std::size_t kSortedPadding = 3;
@@ -78,8 +90,8 @@ template <class Vector> void resize_padded(Vector &values, std::size_t n) {
 
 // find_neighbours(points, nullptr, cutoff, threads), the same lists, for points in the order of
 // `cells` = search_cells(original, cutoff, ...) (point k is the original point cells.point[k], which is
-// not read and may be gone), without binning or copying them again. Each point array must be readable
-// kSortedPadding entries beyond points.n.
+// not read and may be gone; `points` as it wrote them), without binning or copying them again. Each point
+// array must be readable kSortedPadding entries beyond points.n. The lists take over cells.scratch.
 NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, double cutoff, unsigned threads);
 
 // All unordered pairs of points closer than `cutoff`, each once as a neighbour j > i of particle i. Along

@@ -941,14 +941,56 @@ TEST(Analysis, AnalyseFirstGivesWhatAnalyseGivesForTheFirstFrame) {
   }
 }
 
-// The order of the points by the search's cells, the identity without cells.
+// Points in an order, each array with kSortedPadding more.
+struct SortedPoints {
+  std::vector<double> x, y, z;
+  Points points() const { return {x.data(), y.data(), z.data(), x.size() - kSortedPadding}; }
+};
+
+// The points of `f` in the order `order`.
+SortedPoints sorted_points(const Frame &f, const std::vector<std::uint32_t> &order) {
+  SortedPoints s;
+  for (const std::uint32_t i : order) {
+    s.x.push_back(f.x[i]);
+    s.y.push_back(f.y[i]);
+    s.z.push_back(f.z[i]);
+  }
+  for (std::vector<double> *v : {&s.x, &s.y, &s.z})
+    v->resize(v->size() + kSortedPadding, 7.0); // padding near the points, to be ignored
+  return s;
+}
+
+// search_cells with what it writes: the points in the order of the cells and the slot of each point.
+struct SearchCells {
+  std::optional<Binning> cells;
+  SortedPoints sorted;
+  std::vector<std::uint32_t> slot;
+};
+SearchCells search_cells_of(const Points &points, double cutoff, unsigned threads) {
+  SearchCells s;
+  for (std::vector<double> *v : {&s.sorted.x, &s.sorted.y, &s.sorted.z})
+    v->assign(points.n + kSortedPadding, 7.0);
+  s.slot.assign(points.n, 0);
+  s.cells = search_cells(points, cutoff, threads,
+                         {s.sorted.x.data(), s.sorted.y.data(), s.sorted.z.data(), s.slot.data()});
+  return s;
+}
+
+// The order of the points by the search's cells, the identity without cells; the coordinates and slots
+// that search_cells writes are checked against it.
 std::vector<std::uint32_t> order_of(const Points &points, double cutoff, unsigned threads) {
-  const std::optional<Binning> cells = search_cells(points, cutoff, threads);
+  const SearchCells s = search_cells_of(points, cutoff, threads);
   std::vector<std::uint32_t> order(points.n);
-  if (cells)
-    order.assign(cells->point.begin(), cells->point.end());
-  else
+  if (!s.cells) {
     std::iota(order.begin(), order.end(), 0u);
+    return order;
+  }
+  order.assign(s.cells->point.begin(), s.cells->point.end());
+  std::size_t k = 0;
+  while (k < points.n && s.slot[order[k]] == k && s.sorted.x[k] == points.x[order[k]] &&
+         s.sorted.y[k] == points.y[order[k]] && s.sorted.z[k] == points.z[order[k]])
+    ++k;
+  EXPECT_EQ(k, points.n) << "the first slot whose point or coordinates differ";
   return order;
 }
 
@@ -965,9 +1007,10 @@ TEST(Neighbours, SearchCellsOrderThePointsByCellAndKeepCellsTogether) {
     f.x[i] = (cell(rng) + inside(rng)) / 4, f.y[i] = cell(rng) + inside(rng),
     f.z[i] = cell(rng) + inside(rng);
   const Points points{f.x.data(), f.y.data(), f.z.data(), f.size()};
-  const std::optional<Binning> cells = search_cells(points, 1, 2);
+  const std::optional<Binning> cells = search_cells_of(points, 1, 2).cells;
   ASSERT_TRUE(cells);
-  const std::vector<std::uint32_t> order(cells->point.begin(), cells->point.end());
+  const std::vector<std::uint32_t> order = order_of(points, 1, 2);
+  ASSERT_TRUE(std::equal(order.begin(), order.end(), cells->point.begin(), cells->point.end()));
   std::vector<std::uint32_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   for (std::uint32_t k = 0; k < sorted.size(); ++k)
@@ -994,24 +1037,7 @@ TEST(Neighbours, SearchCellsOrderThePointsByCellAndKeepCellsTogether) {
     }
   // A far outlier leaves too few points per cell: no cells.
   f.x.push_back(1e9), f.y.push_back(0), f.z.push_back(0);
-  EXPECT_FALSE(search_cells({f.x.data(), f.y.data(), f.z.data(), f.x.size()}, 1, 2));
-}
-
-// The points of `f` in the order `order`, each array with kSortedPadding more.
-struct SortedPoints {
-  std::vector<double> x, y, z;
-  Points points() const { return {x.data(), y.data(), z.data(), x.size() - kSortedPadding}; }
-};
-SortedPoints sorted_points(const Frame &f, const std::vector<std::uint32_t> &order) {
-  SortedPoints s;
-  for (const std::uint32_t i : order) {
-    s.x.push_back(f.x[i]);
-    s.y.push_back(f.y[i]);
-    s.z.push_back(f.z[i]);
-  }
-  for (std::vector<double> *v : {&s.x, &s.y, &s.z})
-    v->resize(v->size() + kSortedPadding, 7.0); // padding near the points, to be ignored
-  return s;
+  EXPECT_FALSE(search_cells_of({f.x.data(), f.y.data(), f.z.data(), f.x.size()}, 1, 2).cells);
 }
 
 TEST(Neighbours, SortedPointsGiveTheListsOfTheSearchOfThosePoints) {
@@ -1034,7 +1060,7 @@ TEST(Neighbours, SortedPointsGiveTheListsOfTheSearchOfThosePoints) {
       const NeighbourLists expected = find_neighbours(s.points(), nullptr, cutoff, 2);
       EXPECT_GT(expected.pairs(), f.size() / 2);
       for (unsigned threads : {1u, 2u}) {
-        std::optional<Binning> cells = search_cells(original, cutoff, threads);
+        std::optional<Binning> cells = search_cells_of(original, cutoff, threads).cells;
         ASSERT_TRUE(cells);
         cells->point = {}; // not needed by the search
         const NeighbourLists lists = find_sorted_neighbours(s.points(), std::move(*cells), cutoff, threads);
@@ -1061,7 +1087,8 @@ TEST(Neighbours, ListsAndSpatialOrderDoNotDependOnTheNumberOfThreads) {
   const auto order = order_of(points, 1.5, 1);
   const SortedPoints s = sorted_points(f, order);
   const auto sorted_lists = [&](unsigned threads) {
-    return find_sorted_neighbours(s.points(), search_cells(points, 1.5, threads).value(), 1.5, threads);
+    return find_sorted_neighbours(s.points(), search_cells_of(points, 1.5, threads).cells.value(), 1.5,
+                                  threads);
   };
   const NeighbourLists sorted = sorted_lists(1);
   for (const Box *box : {static_cast<const Box *>(nullptr), static_cast<const Box *>(&periodic)}) {
