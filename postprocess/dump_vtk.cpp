@@ -1,5 +1,6 @@
 #include "dump_vtk.h"
 
+#include "format.h"
 #include "parse_number.h"
 
 #include <vtkCommand.h>
@@ -33,6 +34,15 @@ public:
   }
   std::string message;
 };
+
+// A value for the error messages: the shortest text that reads back to it, or nan, inf, -inf.
+std::string value_text(double v) {
+  if (std::isnan(v))
+    return "nan";
+  if (std::isinf(v))
+    return v > 0 ? "inf" : "-inf";
+  return format_number(v);
+}
 
 std::int64_t step_from_name(const std::string &path) {
   const auto slash = path.find_last_of('/');
@@ -125,9 +135,19 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     const double t = type ? type->GetTuple1(k) : 0;
     frame.radius[i] = radius ? radius->GetTuple1(k) : 0.5 * diameter->GetTuple1(k);
     const auto integral = [](double v, double limit) { return std::abs(v) < limit && v == std::floor(v); };
-    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]) && integral(id, 9e18) &&
-          integral(t, 2e9) && frame.radius[i] > 0 && std::isfinite(frame.radius[i])))
-      throw InputError(path + ": point " + std::to_string(i) + ": bad position, id, type or radius");
+    const auto bad = [&](const std::string &what) {
+      throw InputError(path + ": point " + std::to_string(i) + ": " + what);
+    };
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2])))
+      bad("position (" + value_text(r[0]) + ", " + value_text(r[1]) + ", " + value_text(r[2]) +
+          ") is not finite");
+    if (!integral(id, 9e18))
+      bad("id " + value_text(id) + " is not an integer of magnitude below 9e18");
+    if (!integral(t, 2e9))
+      bad("type " + value_text(t) + " is not an integer of magnitude below 2e9");
+    if (!(frame.radius[i] > 0 && std::isfinite(frame.radius[i])))
+      bad(std::string(radius ? "radius " : "diameter ") +
+          value_text(radius ? frame.radius[i] : 2 * frame.radius[i]) + " is not a finite number > 0");
     frame.id[i] = static_cast<std::int64_t>(id);
     if (type)
       frame.type[i] = static_cast<int>(t);

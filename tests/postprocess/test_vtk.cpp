@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 namespace sinter::test {
 namespace {
@@ -129,6 +130,41 @@ TEST(VtkReader, ErrorsNameTheFile) {
   const std::string legacy_garbage = (dir / "bad_4.vtk").string();
   write_file(legacy_garbage, "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n1 2\n");
   EXPECT_NE(vtk_error(legacy_garbage).find(legacy_garbage + ": "), std::string::npos);
+  // A bad value names the point, the value and what is accepted.
+  const auto with_point = [&](const std::string &name, double x, double id, double type, double radius) {
+    vtkNew<vtkPolyData> data;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(x, 1, 2);
+    data->SetPoints(points);
+    const char *const names[3] = {"id", "type", name == "d_1.vtp" ? "diameter" : "radius"};
+    const double values[3][2] = {{1, id}, {1, type}, {1, radius}};
+    for (int a = 0; a < 3; ++a) {
+      vtkNew<vtkDoubleArray> array;
+      array->SetName(names[a]);
+      array->InsertNextValue(values[a][0]);
+      array->InsertNextValue(values[a][1]);
+      data->GetPointData()->AddArray(array);
+    }
+    const std::string path = (dir / name).string();
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->Write();
+    return path;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::string bad_x = with_point("x_1.vtp", nan, 2, 1, 1);
+  EXPECT_EQ(vtk_error(bad_x), bad_x + ": point 1: position (nan, 1, 2) is not finite");
+  const std::string bad_id = with_point("id_1.vtp", 0, 2.5, 1, 1);
+  EXPECT_EQ(vtk_error(bad_id), bad_id + ": point 1: id 2.5 is not an integer of magnitude below 9e18");
+  const std::string bad_type = with_point("t_1.vtp", 0, 2, 1e10, 1);
+  EXPECT_EQ(vtk_error(bad_type), bad_type + ": point 1: type 1e+10 is not an integer of magnitude below 2e9");
+  const std::string bad_radius = with_point("r_2.vtp", 0, 2, 1, -0.5);
+  EXPECT_EQ(vtk_error(bad_radius), bad_radius + ": point 1: radius -0.5 is not a finite number > 0");
+  const std::string bad_diameter = with_point("d_1.vtp", 0, 2, 1, 0);
+  EXPECT_EQ(vtk_error(bad_diameter), bad_diameter + ": point 1: diameter 0 is not a finite number > 0");
   // LIGGGHTS writes the box as a rectilinear grid next to the frames: not a frame.
   const std::string box = kData + "/liggghts_periodic_boundingBox_1500.vtk";
   EXPECT_EQ(
