@@ -547,6 +547,18 @@ TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
             "f.vtp: step 0: --volume box needs the box bounds, which this frame lacks");
 }
 
+TEST(Analysis, RemovingTheRotationNeedsAFreeCompact) {
+  Frame f = lattice_frame(27, 2, 1, 3);
+  f.source = "p.dump";
+  f.box->periodic = {true, false, false};
+  AnalysisOptions options;
+  options.remove_rotation = true;
+  EXPECT_EQ(error_of([&] { Analysis a(f, options); }),
+            "p.dump: step 0: --remove-rotation needs a free compact, but the box is periodic");
+  f.box->periodic = {false, false, false};
+  EXPECT_EQ(Analysis(f, options).neighbours().particles(), f.size());
+}
+
 TEST(Analysis, StopsEarlyWhenTheCutoffGivesMorePairsThanTheListsHold) {
   // 100 000 particles of radius 1 within a cube of edge 100, a cutoff of 1000 radii: all ~5e9 pairs, more
   // than the 2^32 - 1 that 32-bit lists hold, projected from the first queries on every thread count.

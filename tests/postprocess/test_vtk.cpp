@@ -21,6 +21,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace sinter::test {
 namespace {
@@ -165,6 +167,35 @@ TEST(VtkReader, ErrorsNameTheFile) {
   EXPECT_EQ(vtk_error(bad_radius), bad_radius + ": point 1: radius -0.5 is not a finite number > 0");
   const std::string bad_diameter = with_point("d_1.vtp", 0, 2, 1, 0);
   EXPECT_EQ(vtk_error(bad_diameter), bad_diameter + ": point 1: diameter 0 is not a finite number > 0");
+  // Arrays missing or not one value per point, and a step too large for the file name.
+  const auto with_arrays = [&](const std::string &name,
+                               const std::vector<std::pair<const char *, int>> &arrays) {
+    vtkNew<vtkPolyData> data;
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(1, 1, 2);
+    data->SetPoints(points);
+    for (const auto &[array_name, components] : arrays) {
+      vtkNew<vtkDoubleArray> array;
+      array->SetName(array_name);
+      array->SetNumberOfComponents(components);
+      for (int v = 0; v < 2 * components; ++v)
+        array->InsertNextValue(v + 1);
+      data->GetPointData()->AddArray(array);
+    }
+    const std::string path = (dir / name).string();
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->Write();
+    return path;
+  };
+  const std::string no_id = with_arrays("n_1.vtp", {{"ids", 1}, {"radius", 1}});
+  EXPECT_EQ(vtk_error(no_id), no_id + ": no point array 'id'");
+  const std::string vector_radius = with_arrays("v_1.vtp", {{"id", 1}, {"radius", 3}});
+  EXPECT_EQ(vtk_error(vector_radius), vector_radius + ": point array 'radius' must have one value per point");
+  const std::string huge_step = with_arrays("s_99999999999999999999.vtp", {{"id", 1}, {"radius", 1}});
+  EXPECT_EQ(vtk_error(huge_step), huge_step + ": step number in the file name is out of range");
   // LIGGGHTS writes the box as a rectilinear grid next to the frames: not a frame.
   const std::string box = kData + "/liggghts_periodic_boundingBox_1500.vtk";
   EXPECT_EQ(
