@@ -132,21 +132,26 @@ TEST(VtkReader, ErrorsNameTheFile) {
   const std::string legacy_garbage = (dir / "bad_4.vtk").string();
   write_file(legacy_garbage, "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n1 2\n");
   EXPECT_NE(vtk_error(legacy_garbage).find(legacy_garbage + ": "), std::string::npos);
-  // A bad value names the point, the value and what is accepted.
-  const auto with_point = [&](const std::string &name, double x, double id, double type, double radius) {
+  // A .vtp file of two points, (0, 0, 0) and (x, 1, 2), with point arrays of the given names, numbers of
+  // components and values.
+  struct Array {
+    const char *name;
+    int components;
+    std::vector<double> values;
+  };
+  const auto two_points = [&](const std::string &name, double x, const std::vector<Array> &arrays) {
     vtkNew<vtkPolyData> data;
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->InsertNextPoint(0, 0, 0);
     points->InsertNextPoint(x, 1, 2);
     data->SetPoints(points);
-    const char *const names[3] = {"id", "type", name == "d_1.vtp" ? "diameter" : "radius"};
-    const double values[3][2] = {{1, id}, {1, type}, {1, radius}};
-    for (int a = 0; a < 3; ++a) {
+    for (const Array &a : arrays) {
       vtkNew<vtkDoubleArray> array;
-      array->SetName(names[a]);
-      array->InsertNextValue(values[a][0]);
-      array->InsertNextValue(values[a][1]);
+      array->SetName(a.name);
+      array->SetNumberOfComponents(a.components);
+      for (const double v : a.values)
+        array->InsertNextValue(v);
       data->GetPointData()->AddArray(array);
     }
     const std::string path = (dir / name).string();
@@ -155,6 +160,11 @@ TEST(VtkReader, ErrorsNameTheFile) {
     writer->SetInputData(data);
     writer->Write();
     return path;
+  };
+  // A bad value of the second point names the point, the value and what is accepted.
+  const auto with_point = [&](const std::string &name, double x, double id, double type, double radius,
+                              const char *radius_name = "radius") {
+    return two_points(name, x, {{"id", 1, {1, id}}, {"type", 1, {1, type}}, {radius_name, 1, {1, radius}}});
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::string bad_x = with_point("x_1.vtp", nan, 2, 1, 1);
@@ -165,36 +175,16 @@ TEST(VtkReader, ErrorsNameTheFile) {
   EXPECT_EQ(vtk_error(bad_type), bad_type + ": point 1: type 1e+10 is not an integer of magnitude below 2e9");
   const std::string bad_radius = with_point("r_2.vtp", 0, 2, 1, -0.5);
   EXPECT_EQ(vtk_error(bad_radius), bad_radius + ": point 1: radius -0.5 is not a finite number > 0");
-  const std::string bad_diameter = with_point("d_1.vtp", 0, 2, 1, 0);
+  const std::string bad_diameter = with_point("d_1.vtp", 0, 2, 1, 0, "diameter");
   EXPECT_EQ(vtk_error(bad_diameter), bad_diameter + ": point 1: diameter 0 is not a finite number > 0");
   // Arrays missing or not one value per point, and a step too large for the file name.
-  const auto with_arrays = [&](const std::string &name,
-                               const std::vector<std::pair<const char *, int>> &arrays) {
-    vtkNew<vtkPolyData> data;
-    vtkNew<vtkPoints> points;
-    points->InsertNextPoint(0, 0, 0);
-    points->InsertNextPoint(1, 1, 2);
-    data->SetPoints(points);
-    for (const auto &[array_name, components] : arrays) {
-      vtkNew<vtkDoubleArray> array;
-      array->SetName(array_name);
-      array->SetNumberOfComponents(components);
-      for (int v = 0; v < 2 * components; ++v)
-        array->InsertNextValue(v + 1);
-      data->GetPointData()->AddArray(array);
-    }
-    const std::string path = (dir / name).string();
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(data);
-    writer->Write();
-    return path;
-  };
-  const std::string no_id = with_arrays("n_1.vtp", {{"ids", 1}, {"radius", 1}});
+  const std::string no_id = two_points("n_1.vtp", 1, {{"ids", 1, {1, 2}}, {"radius", 1, {1, 1}}});
   EXPECT_EQ(vtk_error(no_id), no_id + ": no point array 'id'");
-  const std::string vector_radius = with_arrays("v_1.vtp", {{"id", 1}, {"radius", 3}});
+  const std::string vector_radius =
+      two_points("v_1.vtp", 1, {{"id", 1, {1, 2}}, {"radius", 3, {1, 1, 1, 1, 1, 1}}});
   EXPECT_EQ(vtk_error(vector_radius), vector_radius + ": point array 'radius' must have one value per point");
-  const std::string huge_step = with_arrays("s_99999999999999999999.vtp", {{"id", 1}, {"radius", 1}});
+  const std::string huge_step =
+      two_points("s_99999999999999999999.vtp", 1, {{"id", 1, {1, 2}}, {"radius", 1, {1, 1}}});
   EXPECT_EQ(vtk_error(huge_step), huge_step + ": step number in the file name is out of range");
   // LIGGGHTS writes the box as a rectilinear grid next to the frames: not a frame.
   const std::string box = kData + "/liggghts_periodic_boundingBox_1500.vtk";
