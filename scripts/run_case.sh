@@ -77,9 +77,9 @@ ls "$out"/plots/*.png "$out"/*.png 2> /dev/null | sed 's/^/  /' || true
 
 # a ParaView picture (spheres coloured by coordination, like the paper's Fig. 1) of the first and last frames
 if [[ -x $root/postprocess/render ]] && command -v pvbatch > /dev/null; then
-  first=$(ls "$out"/post_vtk/sinter_*.vtp | sort -t_ -k3 -n | head -1)
-  last=$(ls "$out"/post_vtk/sinter_*.vtp | sort -t_ -k3 -n | tail -1)
-  for f in "$first" "$last"; do
+  # (Not `| head -1`: under pipefail, sort writing after head has left fails the script with SIGPIPE.)
+  mapfile -t frames < <(ls "$out"/post_vtk/sinter_*.vtp | sort -t_ -k3 -n)
+  for f in "${frames[@]:0:1}" "${frames[@]: -1}"; do
     png=$out/$(basename "$f" .vtp).png
     if "$root/postprocess/render" "$f" "$png" --title "$(basename "$f" .vtp)" > "$out/render.log" 2>&1; then
       echo "  $png"

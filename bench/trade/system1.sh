@@ -75,7 +75,7 @@ for config in "${configs[@]}"; do
   read -ra settings <<<"${config#*|}"
   name=$(tr ' =/' '___' <<<"$label")
   if ! run "$name" "${settings[@]}"; then
-    reason=$(grep -aEo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+|conjugate gradients stopped|Lost atoms' "$work/$name.screen" | head -1)
+    reason=$(grep -m1 -aEo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+|conjugate gradients stopped|Lost atoms' "$work/$name.screen")
     printf '%s\trefused: %s\t\t\t%s\t\t\n' "$label" "$reason" "$(cat "$work/$name.wall")" >>"$work/../system1.tsv"
     continue
   fi

@@ -44,7 +44,7 @@ for config in "${configs[@]}"; do
   status=$?
   wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.3f", e - s }')
   if ((status != 0)); then
-    reason=$(grep -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+' "$name.screen" | head -1)
+    reason=$(grep -m1 -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+' "$name.screen")
     printf '%s\trefused: %s\t\t\t%s\t\t\n' "$label" "$reason" "$wall" >>"$out/two_spheres.tsv"
     continue
   fi
