@@ -153,36 +153,39 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
   const auto has = [&](Column c) { return seen[static_cast<int>(c)]; };
   if (!has(Column::Id))
     lines.fail("no 'id' column", line);
-  // The position along each axis from the first of these that is there: xu, x, xsu, xs (LAMMPS' names).
-  const Column sources[4][3] = {{Column::Xu, Column::Yu, Column::Zu},
-                                {Column::X, Column::Y, Column::Z},
-                                {Column::Xsu, Column::Ysu, Column::Zsu},
-                                {Column::Xs, Column::Ys, Column::Zs}};
+  // Positions by LAMMPS' names, of one kind along all three axes (a scaled position needs the other two
+  // in a tilted box): kinds[scaled][wrapped][axis], unscaled xu (else x) or scaled xsu (else xs). When
+  // both kinds are there, the one unwrapped along more axes wins, the unscaled one on a tie.
+  const Column kinds[2][2][3] = {
+      {{Column::Xu, Column::Yu, Column::Zu}, {Column::X, Column::Y, Column::Z}},
+      {{Column::Xsu, Column::Ysu, Column::Zsu}, {Column::Xs, Column::Ys, Column::Zs}}};
   const Column image[3] = {Column::Ix, Column::Iy, Column::Iz};
   const char *const axis = "xyz";
-  Column position[3];
-  int scaled_axes = 0;
-  for (int d = 0; d < 3; ++d) {
-    const auto source = std::find_if(std::begin(sources), std::end(sources),
-                                     [&](const Column(&names)[3]) { return has(names[d]); });
-    if (source == std::end(sources))
+  const auto along = [&](int kind, int d) { return has(kinds[kind][0][d]) || has(kinds[kind][1][d]); };
+  const auto complete = [&](int kind) { return along(kind, 0) && along(kind, 1) && along(kind, 2); };
+  const auto unwrapped_axes = [&](int kind) {
+    return has(kinds[kind][0][0]) + has(kinds[kind][0][1]) + has(kinds[kind][0][2]);
+  };
+  for (int d = 0; d < 3; ++d)
+    if (!along(0, d) && !along(1, d))
       lines.fail(std::string("no '") + axis[d] + "', '" + axis[d] + "u', '" + axis[d] + "s' or '" + axis[d] +
                      "su' column",
                  line);
-    position[d] = (*source)[d];
-    layout.unwrapped_column[d] = source == &sources[0] || source == &sources[2];
-    scaled_axes += source >= &sources[2];
+  if (!complete(0) && !complete(1))
+    lines.fail("the positions mix scaled columns (xs/xsu, ys/ysu, zs/zsu) with unscaled ones (x/xu, y/yu, "
+               "z/zu): give all three of one kind",
+               line);
+  const int kind = complete(0) && (!complete(1) || unwrapped_axes(0) >= unwrapped_axes(1)) ? 0 : 1;
+  layout.scaled = kind == 1;
+  Column position[3];
+  for (int d = 0; d < 3; ++d) {
+    layout.unwrapped_column[d] = has(kinds[kind][0][d]);
+    position[d] = kinds[kind][layout.unwrapped_column[d] ? 0 : 1][d];
     // Image flags count only along periodic axes (LAMMPS keeps them 0 along the others): skipped there.
     if (!layout.unwrapped_column[d] && has(image[d]) && box == nullptr)
       lines.fail("image flags ix/iy/iz need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
     layout.image_column[d] = !layout.unwrapped_column[d] && has(image[d]) && box->periodic[d];
   }
-  // A scaled position needs those along the other axes to be one in a tilted box: all or none.
-  if (scaled_axes != 0 && scaled_axes != 3)
-    lines.fail("the positions mix scaled columns (xs/xsu, ys/ysu, zs/zsu) with unscaled ones (x/xu, y/yu, "
-               "z/zu): give all three of one kind",
-               line);
-  layout.scaled = scaled_axes == 3;
   if (layout.scaled && box == nullptr)
     lines.fail("scaled positions xs/xsu, ys/ysu, zs/zsu need ITEM: BOX BOUNDS before ITEM: ATOMS", line);
   if (!has(Column::Radius) && !has(Column::Diameter))
@@ -193,9 +196,9 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
   // axes, diameter next to radius, types not asked for.
   for (Column &c : layout.columns) {
     for (int d = 0; d < 3; ++d) {
-      const bool other_position = std::any_of(std::begin(sources), std::end(sources),
-                                              [&](const Column(&names)[3]) { return c == names[d]; }) &&
-                                  c != position[d];
+      const bool other_position =
+          (c == kinds[0][0][d] || c == kinds[0][1][d] || c == kinds[1][0][d] || c == kinds[1][1][d]) &&
+          c != position[d];
       if (other_position || (c == image[d] && !layout.image_column[d]))
         c = Column::Skip;
     }
@@ -520,10 +523,11 @@ private:
   static const char *accepted(Field::Kind kind) {
     switch (kind) {
     case Field::Id:
+      return "an integer from -9223372036854775808 to 9223372036854775807";
     case Field::Int:
-      return "an integer";
+      return "an integer from -2147483648 to 2147483647";
     case Field::Positive:
-      return "a number > 0";
+      return "a finite number > 0";
     case Field::Skip:
     case Field::Real:
       break;

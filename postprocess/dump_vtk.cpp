@@ -133,7 +133,8 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     frame.z[i] = r[2];
     const double id = ids->GetTuple1(k);
     const double t = type ? type->GetTuple1(k) : 0;
-    frame.radius[i] = radius ? radius->GetTuple1(k) : 0.5 * diameter->GetTuple1(k);
+    const double size = (radius ? radius : diameter)->GetTuple1(k); // as read
+    frame.radius[i] = radius ? size : 0.5 * size;
     const auto integral = [](double v, double limit) { return std::abs(v) < limit && v == std::floor(v); };
     const auto bad = [&](const std::string &what) {
       throw InputError(path + ": point " + std::to_string(i) + ": " + what);
@@ -146,8 +147,7 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     if (!integral(t, 2e9))
       bad("type " + value_text(t) + " is not an integer of magnitude below 2e9");
     if (!(frame.radius[i] > 0 && std::isfinite(frame.radius[i])))
-      bad(std::string(radius ? "radius " : "diameter ") +
-          value_text(radius ? frame.radius[i] : 2 * frame.radius[i]) + " is not a finite number > 0");
+      bad(std::string(radius ? "radius " : "diameter ") + value_text(size) + " is not a finite number > 0");
     frame.id[i] = static_cast<std::int64_t>(id);
     if (type)
       frame.type[i] = static_cast<int>(t);

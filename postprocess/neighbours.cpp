@@ -178,42 +178,52 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
   std::vector<UninitialisedVector<std::uint32_t>> parts(threads); // the neighbours found by each thread
   storage.clear();
   parts[0] = std::move(storage);
+  // The pairs of every kSampleStride-th particle, counted first on the threads (an integer sum: the same
+  // for any number of them), estimate those of all. More than the lists hold stop the search before it
+  // takes the memory and time they need (the estimate is within a few per cent but for contrived
+  // orders; near the limit the lists would take 16 GB anyway); else the estimate sizes the part of each
+  // thread (of thread 0 for all: its part becomes the whole list) with room to spare, whose untouched
+  // pages cost nothing, and saves the copies of a vector that grows by doubling.
+  constexpr std::size_t kSampleStride = 64;
+  const std::size_t samples = (n + kSampleStride - 1) / kSampleStride;
+  std::vector<std::size_t> sampled_pairs(threads, 0);
+  for_each_range(samples, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
+    std::vector<std::uint32_t> found, entries;
+    const auto room = [&](std::size_t count) {
+      entries.resize(count);
+      return entries.data();
+    };
+    for (std::size_t s = begin; s < end; ++s)
+      sampled_pairs[t] += query(static_cast<std::uint32_t>(s * kSampleStride), found, room);
+  });
+  const double estimate =
+      static_cast<double>(std::accumulate(sampled_pairs.begin(), sampled_pairs.end(), std::size_t{0})) *
+      static_cast<double>(n) / static_cast<double>(std::max<std::size_t>(samples, 1));
+  if (estimate >= UINT32_MAX)
+    throw too_many_pairs("about " + format_number(round_to_significant(estimate, 2)));
   std::atomic<std::size_t> found_by_all{0}; // those of all threads, as far as each has added its own
   std::atomic<bool> failed{false};          // a thread has thrown: the others stop too
   for_each_range(n, threads, [&](unsigned t, std::size_t begin, std::size_t end) {
-    const auto fail = [&](const TooManyPairs &error) {
-      failed = true;
-      throw error;
-    };
     std::vector<std::uint32_t> found;
     UninitialisedVector<std::uint32_t> &part = parts[t];
+    part.reserve(static_cast<std::size_t>(
+        std::min(estimate * static_cast<double>(t == 0 ? n : end - begin) / static_cast<double>(n) * 1.5,
+                 double{UINT32_MAX})));
     std::size_t used = 0, added = 0;
     const auto room = [&](std::size_t entries) {
       if (used + entries > part.size()) {
         // Before a part grows, all the pairs found so far must fit in the lists: a cutoff far too large
-        // stops here, not once the memory is gone.
-        if ((found_by_all += used - added) + entries >= UINT32_MAX)
-          fail(too_many_pairs("over " + std::to_string(UINT32_MAX)));
+        // that the estimate missed stops here, not once the memory is gone; the other threads stop too.
+        if ((found_by_all += used - added) + entries >= UINT32_MAX) {
+          failed = true;
+          throw too_many_pairs("over " + std::to_string(UINT32_MAX));
+        }
         added = used;
         part.resize(used + entries + kRoom);
       }
       return part.data() + used;
     };
-    const std::size_t probe = begin + (end - begin) / 64;
     for (std::size_t i = begin; i < end && !failed.load(std::memory_order_relaxed); ++i) {
-      // Room for the neighbours of this thread (and for thread 0, whose part becomes the whole list,
-      // those of all), from those of its first queries and then some (pages that stay unused are never
-      // touched): saves the copies of a vector that grows by doubling.
-      if (i == probe && probe > begin) {
-        // Far too many pairs projected from those of the first queries (twice the most the lists hold)
-        // stop the search before it takes the memory and time they need.
-        const double projected =
-            static_cast<double>(used) * static_cast<double>(n) / static_cast<double>(probe - begin);
-        if (projected >= 2.0 * UINT32_MAX)
-          fail(too_many_pairs("about " + format_number(round_to_significant(projected, 2))));
-        part.reserve(
-            std::min<std::size_t>(used * (t == 0 ? n : end - begin) / (probe - begin) * 3 / 2, UINT32_MAX));
-      }
       lists.first[i] = static_cast<std::uint32_t>(used); // within the part, shifted below
       used += query(static_cast<std::uint32_t>(i), found, room);
     }

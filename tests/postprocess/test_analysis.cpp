@@ -11,10 +11,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <numeric>
 #include <optional>
 #include <random>
 #include <regex>
+#include <tuple>
 
 namespace sinter::test {
 namespace {
@@ -1080,6 +1082,126 @@ TEST(Neighbours, SortedPointsGiveTheListsOfTheSearchOfThosePoints) {
         EXPECT_EQ(lists.neighbour, expected.neighbour) << shape << " " << cutoff << " " << threads;
       }
     }
+}
+
+TEST(Neighbours, BinningIsAStableSortByCellOnAnyNumberOfThreads) {
+  // Binning::make against std::stable_sort by cell (the order, the cells' first slots, the coordinates
+  // and slots written) on 1, 2, 3 and 5 threads, for points spread evenly, all in one cell, nearly all in
+  // the last or in the first cell, ~8 cells per point (buckets of many cells), two clusters, a line and 5
+  // points. (Found by a review.)
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  struct Case {
+    const char *what;
+    std::size_t n;
+    double edge[3];
+    std::function<std::array<double, 3>(std::size_t)> point;
+  };
+  const std::size_t n = 150000;
+  const Case cases[] = {
+      {"even",
+       n,
+       {0.25, 1, 1},
+       [&](std::size_t) {
+         return std::array{30 * u(rng), 30 * u(rng), 30 * u(rng)};
+       }},
+      {"one cell",
+       n,
+       {0.25, 1, 1},
+       [&](std::size_t) {
+         return std::array{1.0, 2.0, 3.0};
+       }},
+      {"last cell",
+       n,
+       {0.25, 1, 1},
+       [&](std::size_t k) {
+         return k % 100 == 0 ? std::array{30 * u(rng), 30 * u(rng), 30 * u(rng)}
+                             : std::array{30.0, 30.0, 30.0};
+       }},
+      {"first cell",
+       n,
+       {0.25, 1, 1},
+       [&](std::size_t k) {
+         return k % 50 == 7 ? std::array{30 * u(rng), 30 * u(rng), 30 * u(rng)} : std::array{0.0, 0.0, 0.0};
+       }},
+      {"sparse",
+       n,
+       {1, 1, 1},
+       [&](std::size_t) {
+         return std::array{105 * u(rng), 105 * u(rng), 105 * u(rng)};
+       }},
+      {"two clusters",
+       n,
+       {1, 1, 1},
+       [&](std::size_t k) {
+         const double o = k < n / 2 ? 0 : 50;
+         return std::array{o + u(rng), o + u(rng), o + u(rng)};
+       }},
+      {"line",
+       n,
+       {1, 1, 1},
+       [&](std::size_t) {
+         return std::array{0.0, 0.0, 1000 * u(rng)};
+       }},
+      {"five", 5, {0.25, 1, 1}, [&](std::size_t) {
+         return std::array{u(rng), u(rng), u(rng)};
+       }}};
+  for (const Case &c : cases) {
+    std::vector<double> x(c.n), y(c.n), z(c.n);
+    for (std::size_t k = 0; k < c.n; ++k)
+      std::tie(x[k], y[k], z[k]) = std::tuple_cat(c.point(k));
+    const Points p{x.data(), y.data(), z.data(), c.n};
+    for (unsigned threads : {1u, 2u, 3u, 5u}) {
+      std::vector<double> sx(c.n, -1), sy(c.n, -1), sz(c.n, -1);
+      std::vector<std::uint32_t> slot(c.n, UINT32_MAX);
+      const std::optional<Binning> b =
+          Binning::make(p, c.edge, threads, {sx.data(), sy.data(), sz.data(), slot.data()});
+      ASSERT_TRUE(b) << c.what;
+      std::vector<std::ptrdiff_t> cell(c.n);
+      for (std::size_t k = 0; k < c.n; ++k) {
+        const double r[3] = {x[k], y[k], z[k]};
+        cell[k] = b->cell_of(r);
+      }
+      std::vector<std::uint32_t> order(c.n);
+      std::iota(order.begin(), order.end(), 0u);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::uint32_t i, std::uint32_t j) { return cell[i] < cell[j]; });
+      ASSERT_TRUE(std::equal(order.begin(), order.end(), b->point.begin(), b->point.end()))
+          << c.what << ", " << threads << " threads";
+      std::size_t s = 0;
+      for (std::size_t k = 0; k + 1 < b->start.size(); ++k) {
+        ASSERT_EQ(b->start[k], s) << c.what << ", cell " << k << ", " << threads << " threads";
+        while (s < c.n && cell[order[s]] == static_cast<std::ptrdiff_t>(k))
+          ++s;
+      }
+      ASSERT_EQ(s, c.n) << c.what;
+      ASSERT_EQ(b->start.back(), c.n) << c.what;
+      for (std::size_t k = 0; k < c.n; ++k) {
+        ASSERT_EQ(slot[order[k]], k) << c.what;
+        ASSERT_TRUE(sx[k] == x[order[k]] && sy[k] == y[order[k]] && sz[k] == z[order[k]])
+            << c.what << " " << k;
+      }
+    }
+  }
+}
+
+TEST(Neighbours, TheEarlyStopKeepsPairsThatFitOnAnyNumberOfThreads) {
+  // 13 000 points within one cutoff, first in the cells' order, then a 100^3 lattice wider than the
+  // cutoff: 8.4e7 pairs, far below the 2^32 - 1 the lists hold. Projected from the first queries of each
+  // thread they once seemed 9.2e9 on 2 threads and more. (Found by a review.)
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 0.8);
+  std::vector<double> x, y, z;
+  for (int k = 0; k < 13000; ++k)
+    x.push_back(u(rng)), y.push_back(u(rng)), z.push_back(u(rng) - 3);
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j)
+      for (int l = 0; l < 100; ++l)
+        x.push_back(1.6 * i), y.push_back(1.6 * j), z.push_back(1.6 * l);
+  const Points points{x.data(), y.data(), z.data(), x.size()};
+  for (unsigned threads : {1u, 2u, 5u})
+    EXPECT_EQ(find_neighbours(points, nullptr, 1.5, threads).pairs(), std::size_t{13000} * 12999 / 2)
+        << threads << " threads";
 }
 
 TEST(Neighbours, ListsAndSpatialOrderDoNotDependOnTheNumberOfThreads) {

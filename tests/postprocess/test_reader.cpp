@@ -192,7 +192,7 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
       "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id radius x y z\n"
       "1 0.5 0 0 0\n2 0.5\v 0 0 0\n";
   EXPECT_EQ(error_of([&] { read_text(vertical_tab); }),
-            "mem:7: bad value '0.5\v' in column 2 (radius; accepted: a number > 0): '2 0.5\v 0 0 0'");
+            "mem:7: bad value '0.5\v' in column 2 (radius; accepted: a finite number > 0): '2 0.5\v 0 0 0'");
   // A bad text after a run of good ones is still read, and reported.
   std::string bad = head + "id x y z radius\n";
   for (std::size_t k = 1; k < n; ++k)
@@ -200,8 +200,8 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
   bad += std::to_string(n) + " 0 0 0 1e-05x\n";
   EXPECT_EQ(error_of([&] { read_text(bad); }),
             "mem:" + std::to_string(n + 5) +
-                ": bad value '1e-05x' in column 5 (radius; accepted: a number > 0): '" + std::to_string(n) +
-                " 0 0 0 1e-05x'");
+                ": bad value '1e-05x' in column 5 (radius; accepted: a finite number > 0): '" +
+                std::to_string(n) + " 0 0 0 1e-05x'");
 }
 
 TEST(ParseNumber, IntegersAgreeWithFromChars) {
@@ -337,9 +337,15 @@ TEST(TextReader, ReadsScaledPositionsWithAndWithoutImageFlags) {
   EXPECT_TRUE(scaled[0].unwrapped);
   EXPECT_TRUE(unwrapped[0].unwrapped);
   EXPECT_FALSE(wrapped[0].unwrapped);
-  // Unscaled positions win over scaled ones, as unwrapped ones over wrapped ones.
+  // Of two complete kinds the one unwrapped along more axes wins, the unscaled one on a tie; a stray
+  // column of the other kind does not count. (The last two found by a review.)
   expect_same_particles(read_text(dump_text({f}, {"id", "xs", "xu", "ys", "yu", "zsu", "zu", "radius"}))[0],
                         f, 0);
+  const Frame both = read_text(dump_text({f}, {"id", "x", "y", "z", "xsu", "ysu", "zsu", "radius"}))[0];
+  expect_same_particles(both, f, 1e-13);
+  EXPECT_TRUE(both.unwrapped);
+  expect_same_particles(
+      read_text(dump_text({f}, {"id", "xu", "xs", "ys", "zs", "ix", "iy", "iz", "radius"}))[0], f, 1e-13);
   int outside = 0;
   for (double x : f.x)
     outside += x < -2 || x >= 2;
@@ -497,7 +503,7 @@ TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
             << threads << " threads, streamed " << streamed;
   };
   expect_error(
-      "mem:70010: bad value '-2' in column 9 (radius; accepted: a number > 0): '1 1 0 0 0 0 0 0 -2'");
+      "mem:70010: bad value '-2' in column 9 (radius; accepted: a finite number > 0): '1 1 0 0 0 0 0 0 -2'");
   // One more in the first part of every split: it wins over the later parts.
   replace_line(20010, "1 1 0 0 0 0 0 0 1 1");
   expect_error("mem:20010: more than 9 columns: '1 1 0 0 0 0 0 0 1 1'");
@@ -700,11 +706,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0x 0 1\n",
                  "mem:10: bad value '0x' in column 3 (y; accepted: a finite number): '1 0 0x 0 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1.5 0 0 0 1\n",
-                 "mem:10: bad value '1.5' in column 1 (id; accepted: an integer): '1.5 0 0 0 1'"},
+                 "mem:10: bad value '1.5' in column 1 (id; accepted: an integer from -9223372036854775808 to "
+                 "9223372036854775807): '1.5 0 0 0 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 -1\n",
-                 "mem:10: bad value '-1' in column 5 (radius; accepted: a number > 0): '1 0 0 0 -1'"},
+                 "mem:10: bad value '-1' in column 5 (radius; accepted: a finite number > 0): '1 0 0 0 -1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 nan 1\n",
                  "mem:10: bad value 'nan' in column 4 (z; accepted: a finite number): '1 0 0 nan 1'"},
+        BadInput{
+            HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 inf\n",
+            "mem:10: bad value 'inf' in column 5 (radius; accepted: a finite number > 0): '1 0 0 0 inf'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z ix radius\n1 0 0 0 3000000000 1\n",
+                 "mem:10: bad value '3000000000' in column 5 (ix; accepted: an integer from -2147483648 to "
+                 "2147483647): '1 0 0 0 3000000000 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\n",
                  "mem:10: unexpected end of file: ITEM: ATOMS announced 2 atoms, found 1: ''"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1\nITEM: TIMESTEP\n",
@@ -860,7 +873,8 @@ TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
   ASSERT_TRUE(all.next(g));
   EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
   EXPECT_EQ(error_of([&] { all.next(g); }),
-            path + ":13: bad value 'abc' in column 2 (type; accepted: an integer): '1 abc 0 0 0 1'");
+            path + ":13: bad value 'abc' in column 2 (type; accepted: an integer from -2147483648 to "
+                   "2147483647): '1 abc 0 0 0 1'");
   FrameSeries first_only({path});
   ASSERT_TRUE(first_only.next(g));
   EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
