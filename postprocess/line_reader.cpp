@@ -46,7 +46,8 @@ public:
       std::string_view what = code == Z_ERRNO ? std::strerror(errno) : message;
       if (what.substr(0, path_.size() + 2) == path_ + ": ") // zlib's messages start with the path
         what.remove_prefix(path_.size() + 2);
-      throw ReadError(std::string(what));
+      // Corrupt data (a wrong checksum, a bad block): zlib drops the whole read, so no line is to blame.
+      throw ReadError(std::string(what), code != Z_DATA_ERROR);
     }
     return static_cast<std::size_t>(n);
   }
@@ -252,6 +253,9 @@ bool LineReader::fill() {
   try {
     n = source_->read(buffer_.data() + end_, buffer_.size() - end_);
   } catch (const ReadError &e) {
+    if (!e.in_text)
+      throw InputError(name_ + ": corrupt compressed data: " + e.what() +
+                       (line_number_ > 0 ? " (after line " + std::to_string(line_number_) + ")" : ""));
     // fill() reads on only when the unread tail holds no '\n': the input broke off in the line after
     // the last one returned, whose text so far is the tail.
     fail_at(line_number_ + 1, std::string("read error: ") + e.what(),

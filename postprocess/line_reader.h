@@ -13,10 +13,13 @@
 namespace sinter {
 
 // A source that cannot be read on (a truncated gzip stream, an I/O error): `what` says why; the line
-// reader adds the file name and the line where the input broke off.
+// reader adds the file name and the line where the input broke off, unless the error has no place in
+// the text (`in_text` false: corrupt compressed data, found only after the text it spoils).
 class ReadError : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  explicit ReadError(const std::string &what, bool in_text = true)
+      : std::runtime_error(what), in_text(in_text) {}
+  bool in_text;
 };
 
 // Where the bytes come from.

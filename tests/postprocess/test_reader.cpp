@@ -452,8 +452,8 @@ TEST(TextReader, ReadsGzipAndPlainFilesAlike) {
   corrupt[corrupt.size() - 8] = static_cast<char>(corrupt[corrupt.size() - 8] ^ 1);
   write_file(dir / "crc.dump.gz", corrupt);
   EXPECT_FALSE(open_file((dir / "crc.dump.gz").string())->contents().has_value());
-  EXPECT_NE(error_of([&] { read_text_file(dir / "crc.dump.gz"); }).find(": read error: incorrect data check"),
-            std::string::npos);
+  EXPECT_EQ(error_of([&] { read_text_file(dir / "crc.dump.gz"); }),
+            (dir / "crc.dump.gz").string() + ": corrupt compressed data: incorrect data check");
 }
 
 TEST(TextReader, ReadsLinesLongerThanTheBufferAndHugeFramesInPieces) {
