@@ -253,12 +253,13 @@ bool LineReader::fill() {
   try {
     n = source_->read(buffer_.data() + end_, buffer_.size() - end_);
   } catch (const ReadError &e) {
-    if (!e.in_text)
-      throw InputError(name_ + ": corrupt compressed data: " + e.what() +
-                       (line_number_ > 0 ? " (after line " + std::to_string(line_number_) + ")" : ""));
     // fill() reads on only when the unread tail holds no '\n': the input broke off in the line after
-    // the last one returned, whose text so far is the tail.
-    fail_at(line_number_ + 1, std::string("read error: ") + e.what(),
+    // the last one returned, whose text so far is the tail. Corrupt data may lie anywhere in what zlib
+    // dropped: the text is lost from that line on.
+    fail_at(line_number_ + 1,
+            e.in_text ? std::string("read error: ") + e.what()
+                      : std::string("corrupt compressed data (") + e.what() +
+                            "): the text is lost from this line on",
             std::string_view(data_ + begin_, end_ - begin_));
   }
   eof_ = n == 0;

@@ -13,8 +13,8 @@
 namespace sinter {
 
 // A source that cannot be read on (a truncated gzip stream, an I/O error): `what` says why; the line
-// reader adds the file name and the line where the input broke off, unless the error has no place in
-// the text (`in_text` false: corrupt compressed data, found only after the text it spoils).
+// reader adds the file name and the line where the input broke off (`in_text` false: corrupt compressed
+// data, found only after the text it spoils, which is lost from that line on).
 class ReadError : public std::runtime_error {
 public:
   explicit ReadError(const std::string &what, bool in_text = true)

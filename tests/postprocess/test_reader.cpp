@@ -453,7 +453,8 @@ TEST(TextReader, ReadsGzipAndPlainFilesAlike) {
   write_file(dir / "crc.dump.gz", corrupt);
   EXPECT_FALSE(open_file((dir / "crc.dump.gz").string())->contents().has_value());
   EXPECT_EQ(error_of([&] { read_text_file(dir / "crc.dump.gz"); }),
-            (dir / "crc.dump.gz").string() + ": corrupt compressed data: incorrect data check");
+            (dir / "crc.dump.gz").string() +
+                ":1: corrupt compressed data (incorrect data check): the text is lost from this line on: ''");
 }
 
 TEST(TextReader, ReadsLinesLongerThanTheBufferAndHugeFramesInPieces) {
