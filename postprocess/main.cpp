@@ -123,7 +123,7 @@ CLI::Validator positive_number() {
         double value = 0;
         return sinter::parse_double(text, value) && value > 0
                    ? std::string()
-                   : "'" + text + "' is not a positive number (accepted: a number > 0)";
+                   : "'" + text + "' is not a positive number (accepted: a finite number > 0)";
       },
       "");
 }

@@ -85,7 +85,7 @@ cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 -DSTATUS=2
 cli_test(volume_by_number "${corpus}/simple.dump|--volume|1" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--volume: '1' is not a volume method")
 cli_test(bad_cutoff "${corpus}/simple.dump|--cutoff|0" -DFAIL=1 -DSTATUS=2
-         "-DSTDERR=--cutoff: '0' is not a positive number \\(accepted: a number > 0\\)")
+         "-DSTDERR=--cutoff: '0' is not a positive number \\(accepted: a finite number > 0\\)")
 cli_test(bad_dt "${corpus}/simple.dump|--dt|abc" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--dt: 'abc' is not a positive number")
 cli_test(bad_threads "${corpus}/simple.dump|--threads|0" -DFAIL=1 -DSTATUS=2
