@@ -129,6 +129,13 @@ TEST(VtkReader, ErrorsNameTheFile) {
   const std::string garbage = (dir / "bad_3.vtp").string();
   write_file(garbage, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece NumberOf");
   EXPECT_NE(vtk_error(garbage).find(garbage + ": "), std::string::npos);
+  const std::string empty = (dir / "empty_5.vtp").string();
+  write_file(empty, "");
+  EXPECT_EQ(vtk_error(empty), empty + ": not a readable VTK file (empty, or no VTK data in it)");
+  const std::string empty_legacy = (dir / "empty_6.vtk").string();
+  write_file(empty_legacy, "");
+  EXPECT_EQ(vtk_error(empty_legacy),
+            empty_legacy + ": not a readable VTK file (empty, or no VTK data in it)");
   const std::string legacy_garbage = (dir / "bad_4.vtk").string();
   write_file(legacy_garbage, "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n1 2\n");
   EXPECT_NE(vtk_error(legacy_garbage).find(legacy_garbage + ": "), std::string::npos);
