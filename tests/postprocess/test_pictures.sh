@@ -30,6 +30,16 @@ case $what in
     for f in variance_vs_densification theta_vs_densification densification_vs_time variance_vs_time; do
       check_png "figures/$f.png"
     done
+    # A single frame (theta undefined: nothing moved yet): four figures all the same, the empty one
+    # said on standard error.
+    "$post" slow.dump --csv all.csv
+    head -n 2 all.csv > first.csv
+    "$scripts/plot" -o single first.csv 2> single.txt || { echo "FAIL: plot of one frame: $(cat single.txt)"; exit 1; }
+    for f in variance_vs_densification theta_vs_densification densification_vs_time variance_vs_time; do
+      check_png "single/$f.png"
+    done
+    grep -q "theta_vs_densification.png: no points (no row has both densification and theta_mean_deg)" single.txt ||
+      { echo "FAIL: message: $(cat single.txt)"; exit 1; }
     # errors: a file that is not a sinter-post CSV
     echo "a,b" > other.csv
     if "$scripts/plot" -o figures other.csv 2> err.txt; then echo "FAIL: plot accepted other.csv"; exit 1; fi
