@@ -8,6 +8,8 @@ Every particle is drawn as a shaded sphere of its own radius (Point Gaussian, sp
 map is discrete for integer arrays such as the coordination number.
 """
 import argparse
+import os
+import re
 
 from paraview import simple as pv
 
@@ -23,14 +25,28 @@ def parse_arguments():
     return parser.parse_args()
 
 
+def fail(message):
+    raise SystemExit("render_frame: " + message)
+
+
 def main():
     args = parse_arguments()
-    width, height = (int(v) for v in args.size.lower().split("x"))
-    frame = pv.XMLPolyDataReader(FileName=[args.frame])
+    size = re.fullmatch(r"([1-9][0-9]{0,4})x([1-9][0-9]{0,4})", args.size.lower())
+    if size is None:
+        fail("--size: '%s' is not WIDTHxHEIGHT in pixels (accepted: e.g. 1200x900, each 1 to 99999)" % args.size)
+    width, height = int(size.group(1)), int(size.group(2))
+    if not os.path.isfile(args.frame):
+        fail("%s: no such file" % args.frame)
+    frame = pv.OpenDataFile(args.frame)
+    if frame is None:
+        fail("%s: not a VTK file ParaView can read" % args.frame)
     frame.UpdatePipeline()
+    arrays = list(frame.PointData.keys())
+    for name in (args.array, "radius"):
+        if name not in arrays:
+            fail("%s has no point array '%s' (it has: %s; sinter-post --vtk writes radius, coordination, "
+                 "displacement, theta_deg and distance_change)" % (args.frame, name, ", ".join(arrays) or "none"))
     info = frame.PointData.GetArray(args.array)
-    if info is None:
-        raise SystemExit("render_frame: %s has no point array '%s'" % (args.frame, args.array))
     low, high = info.GetRange(0)
 
     view = pv.CreateView("RenderView")

@@ -57,5 +57,15 @@ case $what in
     check_png frame.png
     "$scripts/render" frames/sinter_5000.vtp theta.png --array theta_deg --size 320x240
     check_png theta.png
+    # errors: they name the file, the array or the option, and what there is
+    expect_failure() { # MESSAGE ARGS...
+      local message=$1
+      shift
+      if "$scripts/render" "$@" > err.txt 2>&1; then echo "FAIL: render $* succeeded"; exit 1; fi
+      grep -qF "$message" err.txt || { echo "FAIL: render $*: $(cat err.txt)"; exit 1; }
+    }
+    expect_failure "render_frame: missing.vtp: no such file" missing.vtp out.png
+    expect_failure "has no point array 'mass' (it has: coordination, displacement, distance_change, id, radius, theta_deg, type;" frames/sinter_5000.vtp out.png --array mass
+    expect_failure "render_frame: --size: '640' is not WIDTHxHEIGHT in pixels" frames/sinter_5000.vtp out.png --size 640
     ;;
 esac
