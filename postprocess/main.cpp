@@ -11,11 +11,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <new>
 #include <optional>
+#include <regex>
 #include <thread>
 #include <vector>
 
@@ -178,6 +180,39 @@ std::string frames_text(std::size_t count) {
   return std::to_string(count) + (count == 1 ? " frame" : " frames");
 }
 
+// Whether `name` is one that --vtk writes: sinter.pvd or sinter_STEP.vtp.
+bool vtk_output_name(const std::string &name) {
+  static const std::regex kNames(R"(sinter\.pvd|sinter_-?[0-9]+\.vtp)");
+  return std::regex_match(name, kNames);
+}
+
+// Outputs that would overwrite a DUMP file (read from memory while the output is written) or one
+// another: a message naming them, or empty. Paths that do not exist yet are compared as written.
+std::string overwritten_input(const std::vector<std::string> &dumps, const std::string &csv_path,
+                              const std::string &vtk_dir) {
+  namespace fs = std::filesystem;
+  const auto same = [](const fs::path &a, const fs::path &b) {
+    std::error_code error;
+    const bool equivalent = fs::equivalent(a, b, error);
+    return error ? fs::weakly_canonical(a, error) == fs::weakly_canonical(b, error) : equivalent;
+  };
+  const auto directory_of = [](const fs::path &p) {
+    return p.has_parent_path() ? p.parent_path() : fs::path(".");
+  };
+  const bool csv_file = !csv_path.empty() && csv_path != "-";
+  for (const std::string &dump : dumps) {
+    if (csv_file && same(csv_path, dump))
+      return "--csv: '" + csv_path + "' is the DUMP file '" + dump + "', which it would overwrite";
+    if (!vtk_dir.empty() && vtk_output_name(fs::path(dump).filename().string()) &&
+        same(directory_of(dump), vtk_dir))
+      return "--vtk: '" + vtk_dir + "' holds the DUMP file '" + dump + "', which the output would overwrite";
+  }
+  if (csv_file && !vtk_dir.empty() && vtk_output_name(fs::path(csv_path).filename().string()) &&
+      same(directory_of(csv_path), vtk_dir))
+    return "--csv: '" + csv_path + "' is a file that --vtk '" + vtk_dir + "' writes";
+  return {};
+}
+
 int run(int argc, char **argv) {
   CLI::App app(kDescription, "sinter-post");
   std::vector<std::string> dumps;
@@ -219,6 +254,10 @@ int run(int argc, char **argv) {
   } catch (const CLI::ParseError &e) {
     // CLI11 prints the message (--help: the help); a bad command line exits with status 2.
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (const std::string clash = overwritten_input(dumps, csv_path, vtk_dir); !clash.empty()) {
+    std::cerr << clash << "\nRun with --help for more information.\n";
+    return 2;
   }
   if (!dt_text.empty())
     dt = number_of(dt_text);

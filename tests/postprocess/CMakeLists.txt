@@ -143,3 +143,17 @@ add_test(NAME postprocess.out_of_memory
          COMMAND bash -c "$<TARGET_FILE:sinter-post-gen> 30000 1 '${out}/oom.dump' 1 random > /dev/null && ulimit -v 1500000 && $<TARGET_FILE:sinter-post> '${out}/oom.dump' --cutoff 1000 --csv /dev/null; echo \"status $?\"")
 set_tests_properties(postprocess.out_of_memory PROPERTIES LABELS postprocess
                      PASS_REGULAR_EXPRESSION "sinter-post: out of memory: the frames and their neighbour pairs need more than there is \\(a smaller --cutoff finds fewer pairs\\)\nstatus 1")
+
+# An output that would overwrite a DUMP file (read from its memory mapping) or the other output is refused
+# before anything is written; the dump is left as it was. (Found by adversarial testing: a Bus error and
+# the dump truncated.)
+configure_file(${corpus}/simple.dump ${out}/own.dump COPYONLY)
+cli_test(csv_is_a_dump "${out}/own.dump|--csv|${out}/own.dump" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--csv: '[^']*own.dump' is the DUMP file '[^']*own.dump', which it would overwrite"
+         -DFILE=${out}/own.dump "-DFILE_REGEX=^ITEM: TIMESTEP\n0\n")
+file(MAKE_DIRECTORY ${out}/own_vtk)
+configure_file(${corpus}/simple.dump ${out}/own_vtk/sinter_0.vtp COPYONLY)
+cli_test(vtk_over_a_dump "${out}/own_vtk/sinter_0.vtp|--vtk|${out}/own_vtk" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--vtk: '[^']*own_vtk' holds the DUMP file '[^']*sinter_0.vtp', which the output would overwrite")
+cli_test(csv_over_vtk_output "${corpus}/simple.dump|--vtk|${out}/own_vtk|--csv|${out}/own_vtk/sinter.pvd" -DFAIL=1
+         -DSTATUS=2 "-DSTDERR=--csv: '[^']*sinter.pvd' is a file that --vtk '[^']*own_vtk' writes")
