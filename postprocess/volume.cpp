@@ -57,6 +57,11 @@ Gyration gyration(const Points &p, unsigned threads) {
   const double xx = second.value[0] / n, xy = second.value[1] / n, xz = second.value[2] / n,
                yy = second.value[3] / n, yz = second.value[4] / n, zz = second.value[5] / n;
   g.determinant = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+  // Centres in a plane or on a line (one layer, two or three particles) leave det G at rounding noise
+  // rather than 0 unless the plane passes through 0: below 1e-12 of (tr G / 3)^3 it is 0, no volume.
+  const double scale = (xx + yy + zz) / 3;
+  if (!(g.determinant > 1e-12 * scale * scale * scale))
+    g.determinant = 0;
   return g;
 }
 

@@ -11,7 +11,8 @@ struct Gyration {
 };
 
 // Centroid and gyration tensor determinant of the centres, summed on `threads` threads (the same for any
-// number). For a compact that keeps its shape, V is proportional to sqrt(det G).
+// number). For a compact that keeps its shape, V is proportional to sqrt(det G); centres in a plane or on
+// a line give 0.
 Gyration gyration(const Points &points, unsigned threads = 1);
 
 // Volume of the convex hull of the centres (qhull); 0 when the centres are fewer than 4 or coplanar.

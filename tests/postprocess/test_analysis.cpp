@@ -457,8 +457,21 @@ TEST(Volumes, GyrationAndHullOfAKnownCube) {
   EXPECT_NEAR(hull_volume(p), 8, 1e-12);
   const Points flat{f.x.data(), f.y.data(), f.z.data(), 4}; // the z = -1 face
   EXPECT_EQ(hull_volume(flat), 0);
-  EXPECT_NEAR(gyration(flat).determinant, 0, 1e-15);
+  EXPECT_EQ(gyration(flat).determinant, 0);
   EXPECT_EQ(gyration(flat).centre[2], -1);
+  // A layer off z = 0 leaves rounding noise in det G; it is no volume either, nor are two or three
+  // centres. (Found by adversarial testing: a layer at z = 0.3 shrinking had densifications 0.04, 0.08.)
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0, 10);
+  for (const double z : {0.1, 0.3, 0.7, 1e6}) {
+    std::vector<double> x, y, layer;
+    for (int k = 0; k < 36; ++k)
+      x.push_back(u(rng)), y.push_back(u(rng)), layer.push_back(z);
+    for (const std::size_t n : {std::size_t{2}, std::size_t{3}, x.size()})
+      EXPECT_EQ(gyration({x.data(), y.data(), layer.data(), n}).determinant, 0) << z << " " << n;
+    layer[5] += 1e-3; // a layer 1e-3 thick, 10 wide: a (tiny) volume
+    EXPECT_GT(gyration({x.data(), y.data(), layer.data(), x.size()}).determinant, 0) << z;
+  }
 }
 
 TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
