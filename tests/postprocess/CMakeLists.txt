@@ -94,12 +94,13 @@ cli_test(bad_threads "${corpus}/simple.dump|--threads|0" -DFAIL=1 -DSTATUS=2
 cli_test(time_digits "${corpus}/simple.dump|--dt|7e-8" "-DSTDOUT=\n0,0,3,[^\n]*\n10,7e-07,3,")
 # Frames without particles before the first with some (LIGGGHTS dumps before insertion) are skipped;
 # a frame repeating the step before it (two dump commands, one per run) is skipped.
-cli_test(empty_first_frames "${corpus}/empty_first.dump" "-DSTDOUT=^step,[^\n]*\n5,,3,0,[^\n]*\n$"
+# (three centres: coplanar, no gyration volume, empty densification)
+cli_test(empty_first_frames "${corpus}/empty_first.dump" "-DSTDOUT=^step,[^\n]*\n5,,3,,[^\n]*\n$"
          "-DSTDERR=^sinter-post: 2 frames without particles skipped; the reference is [^\n]*empty_first.dump: step 5\n$")
 # An empty frame (before insertion) followed by the first frame with particles at the same step:
 # the frame with particles is the reference, not skipped as a repeat of the empty one.
 cli_test(empty_then_same_step "${corpus}/empty_then_same_step.dump"
-         "-DSTDOUT=^step,[^\n]*\n0,,3,0,[^\n]*\n10,,3,[^\n]*\n$"
+         "-DSTDOUT=^step,[^\n]*\n0,,3,,[^\n]*\n10,,3,[^\n]*\n$"
          "-DSTDERR=^sinter-post: 1 frame without particles skipped; the reference is [^\n]*empty_then_same_step.dump: step 0\n$")
 # A VTK frame read after a text frame has no lines (Frame::first_line reset): the old message.
 cli_test(vtk_duplicate_after_text "${corpus}/simple.dump|${data}/duplicate_id_20.vtk" -DFAIL=1
