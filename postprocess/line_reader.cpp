@@ -27,9 +27,13 @@ constexpr std::size_t kMaxShownText = 120;
 
 class GzFileSource final : public ByteSource {
 public:
-  explicit GzFileSource(const std::string &path) : path_(path), file_(gzopen(path.c_str(), "rb")) {
-    if (file_ == nullptr)
-      throw InputError(path + ": cannot open: " + std::strerror(errno));
+  // Reads the open file `fd` (which it closes), gzip or plain.
+  GzFileSource(const std::string &path, int fd) : path_(path), file_(gzdopen(fd, "rb")) {
+    if (file_ == nullptr) {
+      const int error = errno;
+      ::close(fd);
+      throw InputError(path + ": cannot open: " + std::strerror(error));
+    }
     gzbuffer(file_, 1 << 20);
   }
   ~GzFileSource() override { gzclose(file_); }
@@ -174,12 +178,10 @@ std::unique_ptr<ByteSource> inflate_whole(std::string_view compressed) {
   return std::make_unique<InflatedSource>(std::move(text));
 }
 
-// The mapping of `path` if it is a regular file that can be mapped and does not start with the gzip
-// magic bytes; for a gzip file, its text inflated whole when inflate_whole can; null otherwise.
-std::unique_ptr<ByteSource> map_plain_file(const std::string &path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0)
-    return nullptr; // GzFileSource reports why
+// The mapping of the open file `fd` if it is a regular file that can be mapped and does not start with
+// the gzip magic bytes; for a gzip file, its text inflated whole when inflate_whole can; null otherwise.
+// `fd` stays open.
+std::unique_ptr<ByteSource> map_plain_file(int fd) {
   std::unique_ptr<ByteSource> source;
   struct stat status {};
   if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode)) {
@@ -193,7 +195,6 @@ std::unique_ptr<ByteSource> map_plain_file(const std::string &path) {
       source = gzip ? inflate_whole(bytes) : std::move(mapped);
     }
   }
-  ::close(fd);
   return source;
 }
 
@@ -218,9 +219,16 @@ private:
 } // namespace
 
 std::unique_ptr<ByteSource> open_file(const std::string &path) {
-  if (auto mapped = map_plain_file(path))
+  // Opened once: a FIFO opened a second time would have lost what its writer wrote in between (or wait
+  // for a writer that has gone).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError(path + ": cannot open: " + std::strerror(errno));
+  if (auto mapped = map_plain_file(fd)) {
+    ::close(fd);
     return mapped;
-  return std::make_unique<GzFileSource>(path);
+  }
+  return std::make_unique<GzFileSource>(path, fd);
 }
 
 std::unique_ptr<ByteSource> memory_source(std::string_view bytes, bool streamed) {

@@ -158,3 +158,9 @@ cli_test(vtk_over_a_dump "${out}/own_vtk/sinter_0.vtp|--vtk|${out}/own_vtk" -DFA
          "-DSTDERR=--vtk: '[^']*own_vtk' holds the DUMP file '[^']*sinter_0.vtp', which the output would overwrite")
 cli_test(csv_over_vtk_output "${corpus}/simple.dump|--vtk|${out}/own_vtk|--csv|${out}/own_vtk/sinter.pvd" -DFAIL=1
          -DSTATUS=2 "-DSTDERR=--csv: '[^']*sinter.pvd' is a file that --vtk '[^']*own_vtk' writes")
+
+# A named pipe is opened once (a second open lost what the writer had written, or waited for a writer
+# that had gone: 1 run in 6 hung); five runs, each with its writer.
+add_test(NAME postprocess.named_pipe
+         COMMAND bash -c "cd '${out}' && for k in 1 2 3 4 5; do rm -f pipe && mkfifo pipe && { cat '${corpus}/simple.dump' > pipe & } && timeout 20 $<TARGET_FILE:sinter-post> pipe --csv pipe.csv && grep -q '^10,,3,' pipe.csv || exit 1; done; rm -f pipe; echo ok")
+set_tests_properties(postprocess.named_pipe PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION "ok\n")
