@@ -28,7 +28,8 @@ constexpr std::size_t kMaxShownText = 120;
 class GzFileSource final : public ByteSource {
 public:
   // Reads the open file `fd` (which it closes), gzip or plain.
-  GzFileSource(const std::string &path, int fd) : path_(path), file_(gzdopen(fd, "rb")) {
+  GzFileSource(const std::string &path, int fd)
+      : zlib_name_("<fd:" + std::to_string(fd) + ">"), file_(gzdopen(fd, "rb")) {
     if (file_ == nullptr) {
       const int error = errno;
       ::close(fd);
@@ -48,8 +49,8 @@ public:
     // the end, before the reader takes the cut-off last line for a complete one.
     if (n < 0 || (n == 0 && code == Z_BUF_ERROR)) {
       std::string_view what = code == Z_ERRNO ? std::strerror(errno) : message;
-      if (what.substr(0, path_.size() + 2) == path_ + ": ") // zlib's messages start with the path
-        what.remove_prefix(path_.size() + 2);
+      if (what.substr(0, zlib_name_.size() + 2) == zlib_name_ + ": ") // zlib's name for the descriptor
+        what.remove_prefix(zlib_name_.size() + 2);
       // Corrupt data (a wrong checksum, a bad block): zlib drops the whole read, so no line is to blame.
       throw ReadError(std::string(what), code != Z_DATA_ERROR);
     }
@@ -57,7 +58,7 @@ public:
   }
 
 private:
-  std::string path_;
+  std::string zlib_name_; // zlib starts its messages with it
   gzFile file_;
 };
 
