@@ -97,16 +97,39 @@ constexpr std::string_view kItem = "ITEM:";
 
 bool is_item(std::string_view line) { return line.substr(0, kItem.size()) == kItem; }
 
-// Whether the header of an ITEM: line (after "ITEM:", trimmed) names a section of a frame.
-bool is_atoms_header(std::string_view header) {
-  return header.substr(0, 5) == "ATOMS" && (header.size() == 5 || is_space(header[5]));
+// The section an ITEM: line names, its words joined by single blanks (LAMMPS writes "BOX BOUNDS" and
+// "NUMBER OF ATOMS" with one, but tabs or runs of blanks name the same section), and the text after
+// them (the boundary flags, the column names), trimmed.
+struct Section {
+  std::string name;
+  std::string_view rest;
+};
+Section section_of(std::string_view line) {
+  constexpr std::string_view kLongNames[][3] = {{"NUMBER", "OF", "ATOMS"}, {"BOX", "BOUNDS", ""}};
+  std::string_view rest = line.substr(kItem.size());
+  Section section{std::string(next_token(rest)), rest};
+  for (const auto &words : kLongNames) {
+    if (section.name != words[0])
+      continue;
+    std::string name(words[0]);
+    std::string_view after = rest;
+    bool all = true;
+    for (int k = 1; k < 3 && !words[k].empty() && all; ++k) {
+      all = next_token(after) == words[k];
+      name += ' ';
+      name += words[k];
+    }
+    if (all)
+      section = {name, after};
+  }
+  section.rest = trim(section.rest);
+  return section;
 }
-bool is_box_header(std::string_view header) {
-  return header == "BOX BOUNDS" || header.substr(0, 11) == "BOX BOUNDS ";
-}
-bool is_frame_section(std::string_view header) {
-  return header == "TIMESTEP" || header == "NUMBER OF ATOMS" || is_box_header(header) ||
-         is_atoms_header(header);
+
+// Whether a section is one of a frame's.
+bool is_frame_section(const Section &section) {
+  return section.name == "TIMESTEP" || section.name == "NUMBER OF ATOMS" || section.name == "BOX BOUNDS" ||
+         section.name == "ATOMS";
 }
 
 // Skips the lines of an unknown section (its ITEM: line read) up to the next ITEM: line.
@@ -781,9 +804,12 @@ bool TextDumpReader::next(Frame &frame) {
       return false;
     if (trim(line).empty())
       continue;
-    if (trim(line) == "ITEM: TIMESTEP")
+    if (!is_item(line))
+      lines_.fail("expected 'ITEM: TIMESTEP' at the start of a frame", line);
+    const Section section = section_of(line);
+    if (section.name == "TIMESTEP" && section.rest.empty())
       break;
-    if (!is_item(line) || is_frame_section(trim(line.substr(kItem.size()))))
+    if (is_frame_section(section))
       lines_.fail("expected 'ITEM: TIMESTEP' at the start of a frame", line);
     skip_section(lines_);
   }
@@ -794,19 +820,18 @@ bool TextDumpReader::next(Frame &frame) {
   while (lines_.next(line)) {
     if (!is_item(line))
       lines_.fail("expected an 'ITEM:' line", line);
-    std::string_view rest = line.substr(kItem.size());
-    const std::string_view header = trim(rest);
-    if (header == "TIMESTEP")
+    const Section section = section_of(line);
+    if (section.name == "TIMESTEP")
       lines_.fail("ITEM: TIMESTEP before the ITEM: ATOMS of the previous frame", line);
-    if (header == "NUMBER OF ATOMS") {
+    if (section.name == "NUMBER OF ATOMS" && section.rest.empty()) {
       natoms = read_integer_line(lines_, "NUMBER OF ATOMS");
-    } else if (is_box_header(header)) {
-      frame.box = read_box(lines_, trim(header.substr(10)));
-    } else if (is_atoms_header(header)) {
+    } else if (section.name == "BOX BOUNDS") {
+      frame.box = read_box(lines_, section.rest);
+    } else if (section.name == "ATOMS") {
       if (natoms < 0)
         lines_.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS", line);
       const Layout layout =
-          make_layout(header.substr(5), lines_, line, frame.box ? &*frame.box : nullptr, read_types_);
+          make_layout(section.rest, lines_, line, frame.box ? &*frame.box : nullptr, read_types_);
       frame.first_line = lines_.line_number() + 1;
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
       return true;

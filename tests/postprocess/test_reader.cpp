@@ -368,6 +368,26 @@ TEST(TextReader, ReadsScaledPositionsInTriclinicBoxes) {
   EXPECT_DOUBLE_EQ(u.z[0], f.z[0]);
 }
 
+TEST(TextReader, ReadsItemLinesWithTabsAndRunsOfBlanks) {
+  // The same frame with its ITEM: lines spaced otherwise: the box (and so its periodicity, which makes the
+  // box volume the default) is read, not skipped as an unknown section. (Found by adversarial testing.)
+  const std::string plain =
+      "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 10\n0 10\n0 "
+      "10\nITEM: ATOMS id x y z radius\n1 1 2 3 0.5\n";
+  std::string spaced = plain;
+  for (const auto &[from, to] : {std::pair<std::string, std::string>{"ITEM: TIMESTEP", "ITEM:\tTIMESTEP"},
+                                 {"NUMBER OF ATOMS", "NUMBER  OF\tATOMS "},
+                                 {"BOX BOUNDS pp", "BOX\tBOUNDS  pp"},
+                                 {"ITEM: ATOMS", "ITEM:  ATOMS\t"}})
+    spaced.replace(spaced.find(from), from.size(), to);
+  const Frame a = read_text(plain).at(0), b = read_text(spaced).at(0);
+  ASSERT_TRUE(b.box.has_value());
+  EXPECT_EQ(b.box->periodic, a.box->periodic);
+  EXPECT_EQ(b.box->hi, a.box->hi);
+  EXPECT_EQ(b.step, 5);
+  expect_same_particles(a, b, 0);
+}
+
 TEST(TextReader, IgnoresImageFlagsAlongNonPeriodicAxes) {
   const Frame f =
       read_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp ff sm\n0 10\n0 10\n0 "
