@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
+#include <vtkVariant.h>
 #include <vtkXMLGenericDataObjectReader.h>
 
 #include <cmath>
@@ -133,7 +134,12 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     frame.x[i] = r[0];
     frame.y[i] = r[1];
     frame.z[i] = r[2];
-    const double id = ids->GetTuple1(k);
+    // Ids of an integer array are read as integers: through a double, those above 2^53 would round to
+    // their neighbours' (and the Int64 ids sinter-post writes would not read back).
+    const vtkVariant id_value = ids->GetVariantValue(k);
+    const bool integer_id = id_value.IsNumeric() && !id_value.IsFloat() && !id_value.IsDouble() &&
+                            !id_value.IsUnsignedLongLong() && !id_value.IsUnsignedLong();
+    const double id = integer_id ? 0 : ids->GetTuple1(k);
     const double t = type ? type->GetTuple1(k) : 0;
     const double size = (radius ? radius : diameter)->GetTuple1(k); // as read
     frame.radius[i] = radius ? size : 0.5 * size;
@@ -144,13 +150,14 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2])))
       bad("position (" + value_text(r[0]) + ", " + value_text(r[1]) + ", " + value_text(r[2]) +
           ") is not finite");
-    if (!integral(id, 9e18))
+    if (!integer_id && !integral(id, 9e18))
       bad("id " + value_text(id) + " is not an integer of magnitude below 9e18");
     if (!integral(t, 2e9))
       bad("type " + value_text(t) + " is not an integer of magnitude below 2e9");
     if (!(frame.radius[i] > 0 && std::isfinite(frame.radius[i])))
       bad(std::string(radius ? "radius " : "diameter ") + value_text(size) + " is not a finite number > 0");
-    frame.id[i] = static_cast<std::int64_t>(id);
+    frame.id[i] =
+        integer_id ? static_cast<std::int64_t>(id_value.ToTypeInt64()) : static_cast<std::int64_t>(id);
     if (type)
       frame.type[i] = static_cast<int>(t);
   }

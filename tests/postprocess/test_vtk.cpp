@@ -15,6 +15,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -106,6 +107,47 @@ TEST(VtkReader, ReadsEverySectionOfALegacyFile) {
     EXPECT_EQ(v.type, (std::vector<int>{2, 1, 2})) << path;
     EXPECT_EQ(v.x, (std::vector<double>{0, 1.5, 0})) << path;
     EXPECT_EQ(v.y, (std::vector<double>{0, 0, 2})) << path;
+  }
+}
+
+TEST(VtkReader, ReadsInt64IdsExactly) {
+  // Ids above 2^53 (up to 2^63 - 1) in an Int64 array, as sinter-post --vtk writes them: read as
+  // integers, not rounded through a double to their neighbours' (found by adversarial testing).
+  const auto dir = scratch_dir();
+  const std::int64_t ids[3] = {(std::int64_t{1} << 60) + 1, (std::int64_t{1} << 60) + 2,
+                               std::numeric_limits<std::int64_t>::max()};
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkTypeInt64Array> id;
+  vtkNew<vtkDoubleArray> radius;
+  id->SetName("id");
+  radius->SetName("radius");
+  for (int k = 0; k < 3; ++k) {
+    points->InsertNextPoint(k, 0, 0);
+    id->InsertNextValue(ids[k]);
+    radius->InsertNextValue(0.5);
+  }
+  data->SetPoints(points);
+  data->GetPointData()->AddArray(id);
+  data->GetPointData()->AddArray(radius);
+  for (const std::string name : {"big_1.vtp", "big_1.vtk"}) {
+    const std::string path = (dir / name).string();
+    if (name.back() == 'k') {
+      vtkNew<vtkPolyDataWriter> writer;
+      writer->SetFileName(path.c_str());
+      writer->SetInputData(data);
+      writer->Write();
+    } else {
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetFileName(path.c_str());
+      writer->SetInputData(data);
+      writer->Write();
+    }
+    Frame f;
+    read_vtk_frame(path, f);
+    ASSERT_EQ(f.size(), 3u) << name;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(f.id[k], ids[k]) << name;
   }
 }
 
