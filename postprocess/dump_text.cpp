@@ -292,7 +292,9 @@ std::int64_t read_integer_line(LineReader &lines, std::string_view item) {
     lines.fail("unexpected end of file after ITEM: " + std::string(item), "");
   std::int64_t value = 0;
   if (!parse_integer(trim(line), value) || value < 0)
-    lines.fail("expected a non-negative integer after ITEM: " + std::string(item), line);
+    lines.fail("expected a non-negative integer (at most 9223372036854775807) after ITEM: " +
+                   std::string(item),
+               line);
   return value;
 }
 
@@ -531,8 +533,8 @@ private:
         p = f.kind == Field::Skip ? field_end(p, limit) : read_value(f, token, limit, row);
         if (p == nullptr)
           fail(line, number,
-               "bad value '" + std::string(token, field_end(token, limit)) + "' in column " +
-                   std::to_string(f.column + k + 1) + " (" + std::string(f.name) +
+               "bad value '" + printable({token, static_cast<std::size_t>(field_end(token, limit) - token)}) +
+                   "' in column " + std::to_string(f.column + k + 1) + " (" + std::string(f.name) +
                    "; accepted: " + accepted(f.kind) + ")");
       }
     }

@@ -23,7 +23,6 @@ namespace sinter {
 namespace {
 
 constexpr std::size_t kChunk = std::size_t{1} << 22;
-constexpr std::size_t kMaxShownText = 120;
 
 class GzFileSource final : public ByteSource {
 public:
@@ -328,10 +327,34 @@ void LineReader::fail(std::string_view what, std::string_view text) const {
 }
 
 void LineReader::fail_at(std::size_t line, std::string_view what, std::string_view text) const {
-  std::string shown(text.substr(0, kMaxShownText));
-  if (text.size() > kMaxShownText)
+  throw InputError(name_ + ":" + std::to_string(line) + ": " + printable(what, what.size()) + ": '" +
+                   printable(text) + "'");
+}
+
+std::string printable(std::string_view text, std::size_t most) {
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  std::string shown;
+  for (std::size_t k = 0; k < std::min(text.size(), most); ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (text.substr(k, kByteOrderMark.size()) == kByteOrderMark) {
+      shown += "\\ufeff";
+      k += kByteOrderMark.size() - 1;
+    } else if (c == '\r') {
+      shown += "\\r";
+    } else if (c == '\0') {
+      shown += "\\0";
+    } else if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      shown += "\\x";
+      shown += kHex[c >> 4];
+      shown += kHex[c & 15];
+    } else {
+      shown += static_cast<char>(c);
+    }
+  }
+  if (text.size() > most)
     shown += "...";
-  throw InputError(name_ + ":" + std::to_string(line) + ": " + std::string(what) + ": '" + shown + "'");
+  return shown;
 }
 
 } // namespace sinter

@@ -12,6 +12,11 @@
 
 namespace sinter {
 
+// `text` fit for a one-line message: its first `most` bytes (then "..."), control characters but tabs
+// written as \r, \0 or \xNN and a UTF-8 byte-order mark as \ufeff (a NUL cut the message short, a
+// carriage return garbled it on a terminal, a byte-order mark hid in it).
+std::string printable(std::string_view text, std::size_t most = 120);
+
 // A source that cannot be read on (a truncated gzip stream, an I/O error): `what` says why; the line
 // reader adds the file name and the line where the input broke off (`in_text` false: corrupt compressed
 // data, found only after the text it spoils, which is lost from that line on).

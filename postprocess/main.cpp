@@ -348,7 +348,7 @@ int run(int argc, char **argv) {
   if (vtk)
     vtk->finish();
   if (csv && !csv->flush())
-    throw sinter::InputError(csv_path + ": cannot write");
+    throw sinter::InputError((csv_to_stdout ? std::string("standard output") : csv_path) + ": cannot write");
   if (timing)
     print_timing(first_frame, t, frames, particles);
   return 0;

@@ -164,3 +164,8 @@ cli_test(csv_over_vtk_output "${corpus}/simple.dump|--vtk|${out}/own_vtk|--csv|$
 add_test(NAME postprocess.named_pipe
          COMMAND bash -c "cd '${out}' && for k in 1 2 3 4 5; do rm -f pipe && mkfifo pipe && { cat '${corpus}/simple.dump' > pipe & } && timeout 20 $<TARGET_FILE:sinter-post> pipe --csv pipe.csv && grep -q '^10,,3,' pipe.csv || exit 1; done; rm -f pipe; echo ok")
 set_tests_properties(postprocess.named_pipe PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION "ok\n")
+
+# A full standard output is named as such (the message had an empty name).
+add_test(NAME postprocess.cli_full_stdout COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\"")
+set_tests_properties(postprocess.cli_full_stdout PROPERTIES LABELS postprocess
+                     PASS_REGULAR_EXPRESSION "^standard output: cannot write\nstatus 1\n$")

@@ -192,8 +192,9 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
   const std::string vertical_tab =
       "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id radius x y z\n"
       "1 0.5 0 0 0\n2 0.5\v 0 0 0\n";
-  EXPECT_EQ(error_of([&] { read_text(vertical_tab); }),
-            "mem:7: bad value '0.5\v' in column 2 (radius; accepted: a finite number > 0): '2 0.5\v 0 0 0'");
+  EXPECT_EQ(
+      error_of([&] { read_text(vertical_tab); }),
+      "mem:7: bad value '0.5\\x0b' in column 2 (radius; accepted: a finite number > 0): '2 0.5\\x0b 0 0 0'");
   // A bad text after a run of good ones is still read, and reported.
   std::string bad = head + "id x y z radius\n";
   for (std::size_t k = 1; k < n; ++k)
@@ -681,11 +682,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pf ff ff\n",
                  "mem:3: bad boundary flag 'pf' along x (accepted: pp, or two of f, s, m such as ff or fm): "
                  "'pf ff ff'"},
-        BadInput{"ITEM: TIMESTEP\nabc\n",
-                 "mem:2: expected a non-negative integer after ITEM: TIMESTEP: 'abc'"},
+        BadInput{"ITEM: TIMESTEP\nabc\n", "mem:2: expected a non-negative integer (at most "
+                                          "9223372036854775807) after ITEM: TIMESTEP: 'abc'"},
         BadInput{"ITEM: TIMESTEP\n", "mem:1: unexpected end of file after ITEM: TIMESTEP: ''"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n-3\n",
-                 "mem:4: expected a non-negative integer after ITEM: NUMBER OF ATOMS: '-3'"},
+                 "mem:4: expected a non-negative integer (at most 9223372036854775807) after ITEM: NUMBER OF "
+                 "ATOMS: '-3'"},
         BadInput{"ITEM: TIMESTEP\n0\n5\n", "mem:3: expected an 'ITEM:' line: '5'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp\n0 1\n",
                  "mem:3: expected three boundary flags such as 'pp pp ff': 'pp pp'"},
@@ -752,6 +754,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ITEM: TIMESTEP\n0\nITEM: TIMESTEP\n",
                  "mem:3: ITEM: TIMESTEP before the ITEM: ATOMS of the previous frame: 'ITEM: TIMESTEP'"}));
 #undef HEAD
+
+TEST(TextReader, MessagesShowControlCharactersAndShortenLongValues) {
+  // A NUL cut the message short, a carriage return garbled it, a byte-order mark hid in it, a long bad
+  // value made it as long (found by adversarial testing).
+  const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z radius\n";
+  EXPECT_EQ(error_of([&] { read_text(head + std::string("1 0\0 1 1 0.5\n", 14)); }),
+            "mem:6: bad value '0\\0' in column 2 (x; accepted: a finite number): '1 0\\0 1 1 0.5'");
+  EXPECT_EQ(
+      error_of([&] { read_text(head + "1 1.5\r0\x01 1 1 0.5\n"); }),
+      "mem:6: bad value '1.5\\r0\\x01' in column 2 (x; accepted: a finite number): '1 1.5\\r0\\x01 1 1 0.5'");
+  EXPECT_EQ(error_of([&] { read_text("\xEF\xBB\xBF" + head); }),
+            "mem:1: expected 'ITEM: TIMESTEP' at the start of a frame: '\\ufeffITEM: TIMESTEP'");
+  const std::string message =
+      error_of([&] { read_text(head + "1 " + std::string(3000, '7') + "x 1 1 0.5\n"); });
+  EXPECT_EQ(message.substr(0, 30), "mem:6: bad value '" + std::string(12, '7'));
+  EXPECT_LT(message.size(), 400u);
+}
 
 TEST(TextReader, ShortensVeryLongOffendingText) {
   const std::string message = error_of([] { read_text(std::string(500, 'a') + "\n"); });
