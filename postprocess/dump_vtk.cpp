@@ -1,14 +1,18 @@
 #include "dump_vtk.h"
 
 #include "format.h"
+#include "line_reader.h"
 #include "parse_number.h"
 
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkGenericDataObjectReader.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
+#include <vtkSmartPointer.h>
 #include <vtkVariant.h>
 #include <vtkXMLGenericDataObjectReader.h>
 
@@ -25,15 +29,61 @@ std::string extension(const std::string &path) {
   return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
 }
 
-// Collects the first error a VTK reader reports (instead of VTK printing it).
-class ErrorCatcher : public vtkCommand {
+// VTK's output window while a frame is read: keeps the first error (or else warning) of the readers
+// and the objects inside them, instead of printing it; read_vtk_frame turns it into an InputError.
+class KeepingOutputWindow : public vtkOutputWindow {
 public:
-  static ErrorCatcher *New() { return new ErrorCatcher; }
-  void Execute(vtkObject *, unsigned long, void *data) override {
-    if (message.empty())
-      message = data != nullptr ? static_cast<const char *>(data) : "unknown VTK error";
+  static KeepingOutputWindow *New();
+  void DisplayErrorText(const char *text) override { keep(error, text); }
+  void DisplayWarningText(const char *text) override { keep(warning, text); }
+  void DisplayGenericWarningText(const char *text) override { keep(warning, text); }
+  void DisplayText(const char *) override {}
+  void DisplayDebugText(const char *) override {}
+  // The message of the first error, else of the first warning, without VTK's "ERROR: In FILE, line N"
+  // and "vtkClass (0x...): " prefixes; empty when there was none.
+  std::string message() const {
+    std::string text = !error.empty() ? error : warning;
+    // The first line says where in VTK ("ERROR: In FILE, line N", "Generic Warning: In ...").
+    if (const auto line_end = text.find('\n');
+        line_end != std::string::npos && text.substr(0, line_end).find(", line ") != std::string::npos)
+      text = text.substr(line_end + 1);
+    if (const auto prefix = text.find("): "); prefix != std::string::npos && text.rfind("vtk", 0) == 0)
+      text = text.substr(prefix + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      text.pop_back();
+    return text;
   }
-  std::string message;
+
+private:
+  static void keep(std::string &first, const char *text) {
+    if (first.empty() && text != nullptr)
+      first = text;
+  }
+  std::string error, warning;
+};
+vtkStandardNewMacro(KeepingOutputWindow);
+
+// The readers' messages go to a KeepingOutputWindow during the life of this object.
+class KeptMessages {
+public:
+  KeptMessages()
+      : previous_(vtkOutputWindow::GetInstance()), verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkObject::GlobalWarningDisplayOn();
+    vtkOutputWindow::SetInstance(window_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // VTK's log would print them too
+  }
+  ~KeptMessages() {
+    vtkOutputWindow::SetInstance(previous_);
+    vtkLogger::SetStderrVerbosity(verbosity_);
+  }
+  KeptMessages(const KeptMessages &) = delete;
+  KeptMessages &operator=(const KeptMessages &) = delete;
+  std::string message() const { return window_->message(); }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  vtkLogger::Verbosity verbosity_;
+  vtkNew<KeepingOutputWindow> window_;
 };
 
 // A value for the error messages: the shortest text that reads back to it, or nan, inf, -inf.
@@ -79,14 +129,15 @@ bool is_vtk_file(const std::string &path) {
 }
 
 void read_vtk_frame(const std::string &path, Frame &frame) {
-  if (!std::ifstream(path))
+  std::ifstream file(path);
+  if (!file)
     throw InputError(path + ": cannot open");
-  vtkObject::GlobalWarningDisplayOff(); // errors come back as InputError, not on VTK's output window
-  vtkNew<ErrorCatcher> errors;
+  if (file.peek() == std::ifstream::traits_type::eof())
+    throw InputError(path + ": empty file, not a VTK frame");
+  const KeptMessages messages; // errors come back as InputError, not on VTK's output window
   vtkSmartPointer<vtkDataObject> output;
   if (extension(path) == ".vtk") {
     vtkNew<vtkGenericDataObjectReader> reader;
-    reader->AddObserver(vtkCommand::ErrorEvent, errors);
     reader->SetFileName(path.c_str());
     // Every SCALARS, VECTORS and FIELD section, not only the first of each kind (the default).
     reader->ReadAllScalarsOn();
@@ -96,13 +147,12 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     output = reader->GetOutput();
   } else {
     vtkNew<vtkXMLGenericDataObjectReader> reader;
-    reader->AddObserver(vtkCommand::ErrorEvent, errors);
     reader->SetFileName(path.c_str());
     reader->Update();
     output = reader->GetOutput();
   }
-  if (!errors->message.empty())
-    throw InputError(path + ": " + errors->message);
+  if (const std::string message = messages.message(); !message.empty())
+    throw InputError(path + ": " + printable(message, 300));
   // (The legacy reader gives a bare vtkDataObject for an empty file.)
   if (output == nullptr || std::string(output->GetClassName()) == "vtkDataObject")
     throw InputError(path + ": not a readable VTK file (empty, or no VTK data in it)");

@@ -173,11 +173,17 @@ TEST(VtkReader, ErrorsNameTheFile) {
   EXPECT_NE(vtk_error(garbage).find(garbage + ": "), std::string::npos);
   const std::string empty = (dir / "empty_5.vtp").string();
   write_file(empty, "");
-  EXPECT_EQ(vtk_error(empty), empty + ": not a readable VTK file (empty, or no VTK data in it)");
+  EXPECT_EQ(vtk_error(empty), empty + ": empty file, not a VTK frame");
   const std::string empty_legacy = (dir / "empty_6.vtk").string();
   write_file(empty_legacy, "");
-  EXPECT_EQ(vtk_error(empty_legacy),
-            empty_legacy + ": not a readable VTK file (empty, or no VTK data in it)");
+  EXPECT_EQ(vtk_error(empty_legacy), empty_legacy + ": empty file, not a VTK frame");
+  // A cut file: the reader's own message (it was "no point array 'id'").
+  write_vtk(f, (dir / "whole_7.vtp").string());
+  const std::string whole = read_file(dir / "whole_7.vtp");
+  const std::string cut = (dir / "cut_7.vtp").string();
+  write_file(cut, whole.substr(0, whole.size() - 200));
+  EXPECT_EQ(vtk_error(cut).find(cut + ": "), 0u);
+  EXPECT_EQ(vtk_error(cut).find("no point array"), std::string::npos) << vtk_error(cut);
   const std::string legacy_garbage = (dir / "bad_4.vtk").string();
   write_file(legacy_garbage, "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n1 2\n");
   EXPECT_NE(vtk_error(legacy_garbage).find(legacy_garbage + ": "), std::string::npos);
