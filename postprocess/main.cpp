@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -321,6 +322,9 @@ int run(int argc, char **argv) {
     // To 15 digits: the product's last-bit error would show in the shortest text of the double.
     const double time = dt ? sinter::round_to_significant(static_cast<double>(m.step) * *dt, 15)
                            : std::numeric_limits<double>::quiet_NaN();
+    if (dt && !std::isfinite(time))
+      throw sinter::InputError(frame.source + ": step " + std::to_string(m.step) + ": time = step * --dt " +
+                               dt_text + " is beyond the largest number (1.8e308): choose a smaller --dt");
     if (csv) {
       const auto start = Clock::now();
       *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','

@@ -169,3 +169,7 @@ set_tests_properties(postprocess.named_pipe PROPERTIES LABELS postprocess PASS_R
 add_test(NAME postprocess.cli_full_stdout COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\"")
 set_tests_properties(postprocess.cli_full_stdout PROPERTIES LABELS postprocess
                      PASS_REGULAR_EXPRESSION "^standard output: cannot write\nstatus 1\n$")
+
+# A time step * --dt beyond the doubles is an error naming both (it was an empty time field).
+cli_test(time_overflow "${corpus}/simple.dump|--dt|1e308" -DFAIL=1
+         "-DSTDERR=simple.dump: step 10: time = step \\* --dt 1e308 is beyond the largest number \\(1.8e308\\): choose a smaller --dt")
