@@ -105,22 +105,15 @@ struct Section {
   std::string_view rest;
 };
 Section section_of(std::string_view line) {
-  constexpr std::string_view kLongNames[][3] = {{"NUMBER", "OF", "ATOMS"}, {"BOX", "BOUNDS", ""}};
   std::string_view rest = line.substr(kItem.size());
   Section section{std::string(next_token(rest)), rest};
-  for (const auto &words : kLongNames) {
-    if (section.name != words[0])
-      continue;
-    std::string name(words[0]);
-    std::string_view after = rest;
-    bool all = true;
-    for (int k = 1; k < 3 && !words[k].empty() && all; ++k) {
-      all = next_token(after) == words[k];
-      name += ' ';
-      name += words[k];
-    }
+  for (const std::string_view name : {"NUMBER OF ATOMS", "BOX BOUNDS"}) {
+    std::string_view words = name, after = rest;
+    bool all = next_token(words) == section.name;
+    for (std::string_view word = next_token(words); all && !word.empty(); word = next_token(words))
+      all = next_token(after) == word;
     if (all)
-      section = {name, after};
+      section = {std::string(name), after};
   }
   section.rest = trim(section.rest);
   return section;
@@ -160,11 +153,9 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
                    bool read_types) {
   Layout layout;
   std::array<bool, static_cast<int>(Column::Diameter) + 1> seen{};
-  std::vector<std::string_view> all;
   for (std::string_view name = next_token(names); !name.empty(); name = next_token(names)) {
-    if (std::find(all.begin(), all.end(), name) != all.end())
+    if (std::find(layout.names.begin(), layout.names.end(), name) != layout.names.end())
       lines.fail("duplicate column '" + std::string(name) + "'", line);
-    all.push_back(name);
     layout.names.emplace_back(name);
     Column c = Column::Skip;
     for (const auto &known : kColumns)

@@ -153,12 +153,10 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
   }
   if (const std::string message = messages.message(); !message.empty())
     throw InputError(path + ": " + printable(message, 300));
-  // (The legacy reader gives a bare vtkDataObject for an empty file.)
-  if (output == nullptr || std::string(output->GetClassName()) == "vtkDataObject")
-    throw InputError(path + ": not a readable VTK file (empty, or no VTK data in it)");
   vtkPointSet *data = vtkPointSet::SafeDownCast(output);
   if (data == nullptr)
-    throw InputError(path + ": not a VTK point data set (" + std::string(output->GetClassName()) +
+    throw InputError(path + ": not a VTK point data set (" +
+                     (output ? std::string(output->GetClassName()) : std::string("unreadable")) +
                      "); LIGGGHTS bounding-box files are not frames");
   vtkDataArray *ids = scalar_array(data, "id", path);
   vtkDataArray *radius = scalar_array(data, "radius", path);

@@ -296,10 +296,11 @@ int run(int argc, char **argv) {
   options.particle_fields = vtk.has_value();
   std::ofstream csv_file;
   const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && !vtk);
+  const std::string csv_name = csv_to_stdout ? "standard output" : csv_path;
   if (!csv_path.empty() && !csv_to_stdout) {
     csv_file.open(csv_path);
     if (!csv_file)
-      throw sinter::InputError(csv_path + ": cannot write");
+      throw sinter::InputError(csv_name + ": cannot write");
   }
   std::ostream *csv = csv_to_stdout ? &std::cout : csv_file.is_open() ? &csv_file : nullptr;
   if (csv)
@@ -352,7 +353,7 @@ int run(int argc, char **argv) {
   if (vtk)
     vtk->finish();
   if (csv && !csv->flush())
-    throw sinter::InputError((csv_to_stdout ? std::string("standard output") : csv_path) + ": cannot write");
+    throw sinter::InputError(csv_name + ": cannot write");
   if (timing)
     print_timing(first_frame, t, frames, particles);
   return 0;

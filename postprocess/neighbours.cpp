@@ -213,19 +213,21 @@ NeighbourLists collect_neighbours(std::size_t n, unsigned threads, const Query &
     const auto room = [&](std::size_t entries) {
       if (used + entries > part.size()) {
         // Before a part grows, all the pairs found so far must fit in the lists: a cutoff far too large
-        // that the estimate missed stops here, not once the memory is gone; the other threads stop too.
-        if ((found_by_all += used - added) + entries >= UINT32_MAX) {
-          failed = true;
-          throw too_many_pairs("over " + std::to_string(UINT32_MAX));
-        }
+        // that the estimate missed stops here, not once the memory is gone.
+        check_pair_count((found_by_all += used - added) + entries);
         added = used;
         part.resize(used + entries + kRoom);
       }
       return part.data() + used;
     };
-    for (std::size_t i = begin; i < end && !failed.load(std::memory_order_relaxed); ++i) {
-      lists.first[i] = static_cast<std::uint32_t>(used); // within the part, shifted below
-      used += query(static_cast<std::uint32_t>(i), found, room);
+    try {
+      for (std::size_t i = begin; i < end && !failed.load(std::memory_order_relaxed); ++i) {
+        lists.first[i] = static_cast<std::uint32_t>(used); // within the part, shifted below
+        used += query(static_cast<std::uint32_t>(i), found, room);
+      }
+    } catch (...) {
+      failed = true;
+      throw;
     }
     part.resize(used);
   });
@@ -571,6 +573,11 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
         std::lower_bound(bucket_start.begin(), bucket_start.end(), count * t / threads) -
         bucket_start.begin());
   const std::size_t bucket_cells = std::min(ncells, std::size_t{1} << shift);
+  const auto read = [](const unsigned char *at) {
+    Record record;
+    std::memcpy(&record, at, sizeof record);
+    return record;
+  };
   run_on_threads(threads, [&](unsigned t) {
     std::vector<std::uint32_t> slot(bucket_cells); // the next slot of each cell of the bucket
     for (std::size_t bucket = first_bucket[t]; bucket < first_bucket[t + 1]; ++bucket) {
@@ -578,11 +585,6 @@ std::optional<Binning> Binning::make(const Points &p, const double (&edge)[3], u
                         cells_in_bucket = std::min(ncells - first_cell, bucket_cells);
       const unsigned char *const from = records + sizeof(Record) * bucket_start[bucket],
                                  *const to = records + sizeof(Record) * bucket_start[bucket + 1];
-      const auto read = [](const unsigned char *at) {
-        Record record;
-        std::memcpy(&record, at, sizeof record);
-        return record;
-      };
       std::fill_n(slot.begin(), cells_in_bucket, 0);
       for (const unsigned char *at = from; at < to; at += sizeof(Record))
         ++slot[read(at).cell - first_cell];

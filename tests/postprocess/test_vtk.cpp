@@ -30,6 +30,22 @@ namespace {
 
 const std::string kData = SINTER_TEST_DATA;
 
+// Writes `data` to `path`: a binary legacy file for .vtk, XML otherwise.
+void write_polydata(vtkPolyData *data, const std::string &path) {
+  if (path.substr(path.size() - 4) == ".vtk") {
+    vtkNew<vtkPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->SetFileTypeToBinary();
+    writer->Write();
+  } else {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->Write();
+  }
+}
+
 // Writes the frame the way LIGGGHTS' dump custom/vtk does: points plus id, type, radius point arrays.
 void write_vtk(const Frame &f, const std::string &path, const char *radius_name = "radius") {
   vtkNew<vtkPolyData> data;
@@ -51,18 +67,7 @@ void write_vtk(const Frame &f, const std::string &path, const char *radius_name 
   data->GetPointData()->AddArray(id);
   data->GetPointData()->AddArray(type);
   data->GetPointData()->AddArray(radius);
-  if (path.substr(path.size() - 4) == ".vtk") {
-    vtkNew<vtkPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(data);
-    writer->SetFileTypeToBinary();
-    writer->Write();
-  } else {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(data);
-    writer->Write();
-  }
+  write_polydata(data, path);
 }
 
 TEST(VtkReader, AgreesWithTheTextReaderOnTheSameFrames) {
@@ -132,17 +137,7 @@ TEST(VtkReader, ReadsInt64IdsExactly) {
   data->GetPointData()->AddArray(radius);
   for (const std::string name : {"big_1.vtp", "big_1.vtk"}) {
     const std::string path = (dir / name).string();
-    if (name.back() == 'k') {
-      vtkNew<vtkPolyDataWriter> writer;
-      writer->SetFileName(path.c_str());
-      writer->SetInputData(data);
-      writer->Write();
-    } else {
-      vtkNew<vtkXMLPolyDataWriter> writer;
-      writer->SetFileName(path.c_str());
-      writer->SetInputData(data);
-      writer->Write();
-    }
+    write_polydata(data, path);
     Frame f;
     read_vtk_frame(path, f);
     ASSERT_EQ(f.size(), 3u) << name;
@@ -210,10 +205,7 @@ TEST(VtkReader, ErrorsNameTheFile) {
       data->GetPointData()->AddArray(array);
     }
     const std::string path = (dir / name).string();
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(data);
-    writer->Write();
+    write_polydata(data, path);
     return path;
   };
   // A bad value of the second point names the point, the value and what is accepted.
