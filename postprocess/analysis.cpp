@@ -348,6 +348,50 @@ std::optional<std::size_t> IdIndex::assign(const std::int64_t *ids, const std::u
   return std::nullopt;
 }
 
+void IdIndex::assign_consecutive(std::int64_t first, UninitialisedVector<std::uint32_t> position) {
+  map_.clear();
+  lowest_ = first;
+  table_ = std::move(position);
+}
+
+namespace {
+
+// Whether ids[k] = first + k for every k < n (wrapping arithmetic: no overflow for any first).
+bool counts_up_from(const std::int64_t *ids, std::size_t n, std::int64_t first, unsigned threads) {
+  const auto start = static_cast<std::uint64_t>(first);
+  return chunked_sum<std::size_t>(n, useful_threads(n, threads), [&](std::size_t begin, std::size_t end) {
+           std::size_t breaks = 0;
+           for (std::size_t k = begin; k < end; ++k)
+             breaks += static_cast<std::uint64_t>(ids[k]) - start != k;
+           return breaks;
+         }) == 0;
+}
+
+} // namespace
+
+void FileIds::assign(const std::vector<std::int64_t> &ids, unsigned threads) {
+  size_ = ids.size();
+  first_ = ids.empty() ? 0 : ids.front();
+  copy_.clear();
+  if (counts_up_from(ids.data(), size_, first_, threads))
+    return;
+  copy_.resize(size_); // its pages touched by the threads that fill them
+  for_each_range(size_, useful_threads(size_, threads), [&](unsigned, std::size_t begin, std::size_t end) {
+    std::copy(ids.begin() + static_cast<std::ptrdiff_t>(begin),
+              ids.begin() + static_cast<std::ptrdiff_t>(end),
+              copy_.begin() + static_cast<std::ptrdiff_t>(begin));
+  });
+}
+
+std::int64_t FileIds::operator[](std::size_t k) const {
+  return consecutive() ? static_cast<std::int64_t>(static_cast<std::uint64_t>(first_) + k) : copy_[k];
+}
+
+bool FileIds::same(const std::vector<std::int64_t> &ids, unsigned threads) const {
+  return ids.size() == size_ && (consecutive() ? counts_up_from(ids.data(), size_, first_, threads)
+                                               : std::equal(ids.begin(), ids.end(), copy_.begin()));
+}
+
 std::uint32_t IdIndex::find(std::int64_t id) const {
   if (table_.empty()) {
     const auto found = map_.find(id);
@@ -400,7 +444,7 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   identity_order_ = true;
   for (std::size_t r = 0; r < n && identity_order_; ++r)
     identity_order_ = order_[r] == r;
-  file_ids_.resize(n);
+  file_ids_.assign(first.id, options.threads);
   ref.radius.resize(n);
   ref.type.resize(first.type.empty() ? 0 : n);
   // Equal spheres (the usual case) need no reads of their radii in the reference order.
@@ -414,7 +458,6 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   for_each_range(n, useful_threads(n, options.threads), [&](unsigned, std::size_t begin, std::size_t end) {
     for (std::size_t r = begin; r < end; ++r) {
       const std::uint32_t k = order_[r];
-      file_ids_[r] = first.id[r];
       if (!equal_radii)
         file_radius_[r] = first.radius[r];
       ref.radius[r] = equal_radii ? radius0 : first.radius[k];
@@ -422,8 +465,12 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
         ref.type[r] = first.type[k];
     }
   });
-  // In the first frame's order: sequential when its ids are sorted, as LIGGGHTS writes them.
-  if (const auto duplicate = index_of_id_.assign(first.id.data(), reference_index.data(), n, options.threads))
+  // In the first frame's order: sequential when its ids are sorted, as LIGGGHTS writes them, and the
+  // reference index of each particle itself when they count up by one.
+  if (file_ids_.consecutive())
+    index_of_id_.assign_consecutive(file_ids_.first(), std::move(reference_index));
+  else if (const auto duplicate =
+               index_of_id_.assign(first.id.data(), reference_index.data(), n, options.threads))
     throw duplicate_id(first, *duplicate, order_[index_of_id_.find(first.id[*duplicate])]);
   const Points points = ref.points();
   gyration0_ = gyration(points, options.threads);
@@ -480,7 +527,7 @@ double Analysis::volume(const Frame &frame, const Points &points, const Gyration
 
 void Analysis::gather(const Frame &frame) {
   const std::size_t nref = reference_.size();
-  if (std::equal(frame.id.begin(), frame.id.end(), file_ids_.begin(), file_ids_.end())) {
+  if (file_ids_.same(frame.id, options_.threads)) {
     // The first frame's ids in its order (LIGGGHTS writes them so with dump_modify sort id): the
     // positions are taken into the reference order by its permutation, without looking the ids up.
     use_reference_slots();

@@ -67,12 +67,31 @@ public:
   // k whose id occurred before, if any (the index keeps the position of its first occurrence).
   std::optional<std::size_t> assign(const std::int64_t *ids, const std::uint32_t *position, std::size_t n,
                                     unsigned threads);
+  // Indexes the ids first, first + 1, ... -> position[0], position[1], ..., which the index takes over.
+  void assign_consecutive(std::int64_t first, UninitialisedVector<std::uint32_t> position);
   std::uint32_t find(std::int64_t id) const;
 
 private:
   std::int64_t lowest_ = 0;
   UninitialisedVector<std::uint32_t> table_; // position of id lowest_ + k, when dense
   std::unordered_map<std::int64_t, std::uint32_t> map_;
+};
+
+// A frame's ids in its own order: a copy, or only the first when they count up by one from it (LIGGGHTS
+// numbers atoms 1..N and writes them so with dump_modify sort id).
+class FileIds {
+public:
+  void assign(const std::vector<std::int64_t> &ids, unsigned threads);
+  std::int64_t operator[](std::size_t k) const;
+  bool consecutive() const { return copy_.empty(); }
+  std::int64_t first() const { return first_; }
+  // Whether `ids` are these, in the same order.
+  bool same(const std::vector<std::int64_t> &ids, unsigned threads) const;
+
+private:
+  std::int64_t first_ = 0;
+  std::size_t size_ = 0;
+  UninitialisedVector<std::int64_t> copy_; // empty when consecutive
 };
 
 class Analysis {
@@ -133,12 +152,12 @@ private:
   };
 
   Reference reference_;
-  UninitialisedVector<std::uint32_t> order_;   // first-frame index of each reference particle
-  bool identity_order_ = false;                // order_[r] == r
-  UninitialisedVector<std::int64_t> file_ids_; // the first frame's ids in its own order
-  UninitialisedVector<double> file_radius_;    // and its radii, unless all are equal_radius_
-  std::optional<double> equal_radius_;         // the radius of every particle of the first frame
-  IdIndex index_of_id_;                        // id -> reference index
+  UninitialisedVector<std::uint32_t> order_; // first-frame index of each reference particle
+  bool identity_order_ = false;              // order_[r] == r
+  FileIds file_ids_;                         // the first frame's ids in its own order
+  UninitialisedVector<double> file_radius_;  // and its radii, unless all are equal_radius_
+  std::optional<double> equal_radius_;       // the radius of every particle of the first frame
+  IdIndex index_of_id_;                      // id -> reference index
   double mean_radius_ = 0;
   double cutoff_ = 0;         // r_c of the reference neighbours
   double distance_scale_ = 1; // variance units per length: 1 / mean radius, or 1 with raw_variance

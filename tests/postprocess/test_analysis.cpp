@@ -682,6 +682,52 @@ TEST(IdIndex, NamesTheFirstRepeatAndKeepsFirstOccurrencesOnAnyNumberOfThreads) {
   }
 }
 
+TEST(FileIds, KeepsOnlyTheFirstOfIdsThatCountUpByOne) {
+  // 200000 ids counting up from 1, from -5 and from the largest ids there are (no overflow), on 1 to 3
+  // threads: only the first is kept, and same() holds for those ids alone; one id out of step anywhere
+  // (first, middle, last) makes a copy, which gives back every id.
+  const std::size_t n = 200000;
+  for (const std::int64_t first :
+       {std::int64_t{1}, std::int64_t{-5}, INT64_MAX - static_cast<std::int64_t>(n - 1)})
+    for (unsigned threads : {1u, 2u, 3u}) {
+      std::vector<std::int64_t> ids(n);
+      std::iota(ids.begin(), ids.end(), first);
+      FileIds file_ids;
+      file_ids.assign(ids, threads);
+      EXPECT_TRUE(file_ids.consecutive()) << first << ", " << threads << " threads";
+      EXPECT_EQ(file_ids.first(), first);
+      EXPECT_EQ(file_ids[n - 1], ids[n - 1]);
+      EXPECT_TRUE(file_ids.same(ids, threads));
+      std::vector<std::int64_t> other(ids);
+      std::swap(other[n / 2], other[n / 2 + 1]);
+      EXPECT_FALSE(file_ids.same(other, threads));
+      EXPECT_FALSE(file_ids.same(std::vector<std::int64_t>(ids.begin(), ids.end() - 1), threads));
+      for (const std::size_t k : {std::size_t{0}, n / 2, n - 1}) {
+        std::vector<std::int64_t> broken(ids);
+        broken[k] = 0;
+        FileIds copied;
+        copied.assign(broken, threads);
+        EXPECT_FALSE(copied.consecutive()) << first << ", row " << k << ", " << threads << " threads";
+        EXPECT_TRUE(copied.same(broken, threads));
+        EXPECT_FALSE(copied.same(ids, threads));
+        for (const std::size_t m : {std::size_t{0}, k, n - 1})
+          EXPECT_EQ(copied[m], broken[m]);
+      }
+    }
+}
+
+TEST(IdIndex, ConsecutiveIdsIndexTheirPositionsInOrder) {
+  UninitialisedVector<std::uint32_t> position(5);
+  const std::uint32_t values[] = {4, 0, 3, 1, 2};
+  std::copy(std::begin(values), std::end(values), position.begin());
+  IdIndex index;
+  index.assign_consecutive(-2, std::move(position));
+  for (std::int64_t id = -2; id <= 2; ++id)
+    EXPECT_EQ(index.find(id), values[id + 2]) << "id " << id;
+  for (const std::int64_t id : {std::int64_t{-3}, std::int64_t{3}, INT64_MIN, INT64_MAX})
+    EXPECT_EQ(index.find(id), IdIndex::kAbsent) << "id " << id;
+}
+
 TEST(Analysis, PerParticleFieldsDoNotDependOnTheNumberOfThreads) {
   // 80000 particles, enough for two threads in every pass of the fields: the first frame, a shrink (its
   // contacts counted over the reference neighbours) and a shake that needs a search for contacts. The
