@@ -808,6 +808,7 @@ bool TextDumpReader::next(Frame &frame) {
   }
   frame.source = lines_.name();
   frame.step = read_integer_line(lines_, "TIMESTEP");
+  frame.step_line = lines_.line_number();
   frame.box.reset();
   std::int64_t natoms = -1;
   while (lines_.next(line)) {

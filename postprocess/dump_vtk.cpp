@@ -170,6 +170,7 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
   const auto n = static_cast<std::size_t>(data->GetNumberOfPoints());
   frame.source = path;
   frame.first_line = 0;
+  frame.step_line = 0;
   frame.step = step_from_name(path);
   frame.box.reset();
   frame.unwrapped = true;

@@ -35,6 +35,7 @@ struct Box {
 struct Frame {
   std::string source;         // file the frame came from
   std::size_t first_line = 0; // line number of its first atom line in a text dump; 0 for VTK files
+  std::size_t step_line = 0;  // and of its step
   std::int64_t step = 0;
   std::optional<Box> box;
   std::vector<std::int64_t> id;

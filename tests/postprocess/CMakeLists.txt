@@ -75,10 +75,10 @@ cli_test(duplicate_id "${corpus}/duplicate_id.dump" -DFAIL=1
 cli_test(duplicate_id_later "${corpus}/simple.dump|${corpus}/duplicate_id_later.dump" -DFAIL=1
          "-DSTDERR=duplicate_id_later.dump:12: step 20: duplicate id 3 \\(also on line 11\\)\n$")
 cli_test(missing_ids "${data}/liggghts_periodic.dump|${corpus}/liggghts_head.dump|--csv|-" -DFAIL=1
-         "-DSTDERR=liggghts_head.dump: step 0 comes after step 1500")
+         "-DSTDERR=liggghts_head.dump:2: step 0 comes after step 1500")
 cli_test(intersect "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump|--intersect"
          "-DSTDOUT=\n0,,20,0,[^\n]*\n500,,20,[^\n]*\n1000,,20,[^\n]*\n1500,,20,"
-         "-DSTDERR=1 frame skipped for repeating the step before \\(the first: [^\n]*liggghts_periodic.dump: step 0\\)")
+         "-DSTDERR=1 frame skipped for repeating the step before \\(the first: [^\n]*liggghts_periodic.dump:2: step 0\\)")
 # A bad command line: the option, the value and what is accepted; exit status 2.
 cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--volume: 'cube' is not a volume method \\(accepted: gyration, hull, box\\)")
@@ -108,7 +108,7 @@ cli_test(vtk_duplicate_after_text "${corpus}/simple.dump|${data}/duplicate_id_20
 cli_test(repeated_step "${corpus}/simple.dump|${corpus}/simple_next.dump|--vtk|${out}/repeated"
          -DFILE=${out}/repeated/sinter.pvd
          "-DFILE_REGEX=file=\"sinter_0.vtp\"/>\n[^\n]*file=\"sinter_10.vtp\"/>\n[^\n]*file=\"sinter_20.vtp\"/>\n  </Collection>"
-         "-DSTDERR=^sinter-post: 1 frame skipped for repeating the step before \\(the first: [^\n]*simple_next.dump: step 10\\)\n$")
+         "-DSTDERR=^sinter-post: 1 frame skipped for repeating the step before \\(the first: [^\n]*simple_next.dump:2: step 10\\)\n$")
 cli_test(volume_box_without_box "${data}/liggghts_periodic_0.vtp|--volume|box" -DFAIL=1
          "-DSTDERR=liggghts_periodic_0.vtp: step 0: --volume box needs the box bounds, which this frame lacks")
 cli_test(no_such_file "${out}/none.dump" -DFAIL=1 -DSTATUS=1

@@ -821,8 +821,18 @@ TEST(Series, ReadsFilesInTurnAndRejectsStepsGoingBack) {
       steps.push_back(g.step);
   });
   EXPECT_EQ(steps, (std::vector<std::int64_t>{10, 20, 30}));
+  // The line of the step: a frame of 8 atoms takes 17 lines, its step on its second.
   EXPECT_EQ(message,
-            (dir / "a.dump").string() + ": step 10 comes after step 30; give the dumps in step order");
+            (dir / "a.dump").string() + ":2: step 10 comes after step 30; give the dumps in step order");
+  // Inside one file, the third frame's step.
+  write_file(dir / "c.dump",
+             dump_text({f, shrunk(f, 1, f.box->lo.data(), 40), shrunk(f, 1, f.box->lo.data(), 35)}, columns));
+  FrameSeries within({(dir / "c.dump").string()});
+  EXPECT_EQ(error_of([&] {
+              while (within.next(g))
+                ;
+            }),
+            (dir / "c.dump").string() + ":36: step 35 comes after step 40; give the dumps in step order");
 }
 
 TEST(Series, SkipsFramesThatRepeatTheStepBeforeThemAndNamesTheFirst) {
@@ -837,8 +847,10 @@ TEST(Series, SkipsFramesThatRepeatTheStepBeforeThemAndNamesTheFirst) {
   write_file(dir / "run2.dump", dump_text({g, g, shrunk(f, 0.8, f.box->lo.data(), 30)}, columns));
   write_file(dir / "a.dump", dump_text({f, f}, columns));
   write_file(dir / "b.dump", dump_text({g, g}, columns));
+  // first_repeated_at: "FILE:LINE", LINE that of the step (17 lines a frame of 8 atoms, the step on its
+  // second).
   const auto check = [&](const std::vector<std::string> &names, const std::vector<std::int64_t> &steps,
-                         const std::string &first_repeated_file, std::int64_t first_repeated_step) {
+                         const std::string &first_repeated_at, std::int64_t first_repeated_step) {
     std::vector<std::string> paths;
     for (const std::string &name : names)
       paths.push_back((dir / name).string());
@@ -849,10 +861,10 @@ TEST(Series, SkipsFramesThatRepeatTheStepBeforeThemAndNamesTheFirst) {
     EXPECT_EQ(read, steps) << names.front();
     EXPECT_EQ(series.repeated_steps(), 2u) << names.front();
     EXPECT_EQ(series.first_repeated(),
-              (dir / first_repeated_file).string() + ": step " + std::to_string(first_repeated_step));
+              (dir / first_repeated_at).string() + ": step " + std::to_string(first_repeated_step));
   };
-  check({"run1.dump", "run2.dump"}, {10, 20, 30}, "run2.dump", 20);
-  check({"a.dump", "b.dump"}, {10, 20}, "a.dump", 10);
+  check({"run1.dump", "run2.dump"}, {10, 20, 30}, "run2.dump:2", 20);
+  check({"a.dump", "b.dump"}, {10, 20}, "a.dump:19", 10);
 }
 
 TEST(Series, OpensTheNextFileAheadWithTheSameFramesAndErrors) {
