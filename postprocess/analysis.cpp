@@ -174,7 +174,7 @@ std::string list_ids(const std::vector<std::int64_t> &ids) {
 // H = sum (x - c)(x0 - c0)^T (a uniform shrink leaves it the identity). undo() maps a current position back.
 class RigidMotion {
 public:
-  RigidMotion(const Points &points, const Points &ref, const std::vector<std::uint32_t> &gathered) {
+  RigidMotion(const Points &points, const Points &ref, const UninitialisedVector<std::uint32_t> &gathered) {
     const std::size_t n = gathered.size();
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t r = gathered[k];
@@ -682,9 +682,16 @@ const NeighbourLists &Analysis::candidates(const Frame &frame, const Points &poi
 void Analysis::use_reference_slots() {
   if (reference_order_)
     return;
-  slot_.resize(reference_.size());
-  std::iota(slot_.begin(), slot_.end(), 0u);
-  gathered_.assign(slot_.begin(), slot_.end());
+  const std::size_t n = reference_.size();
+  slot_.resize(n);
+  gathered_.resize(n);
+  for_each_range(n, useful_threads(n, options_.threads), [&](unsigned, std::size_t begin, std::size_t end) {
+    std::iota(slot_.begin() + static_cast<std::ptrdiff_t>(begin),
+              slot_.begin() + static_cast<std::ptrdiff_t>(end), static_cast<std::uint32_t>(begin));
+    std::copy(slot_.begin() + static_cast<std::ptrdiff_t>(begin),
+              slot_.begin() + static_cast<std::ptrdiff_t>(end),
+              gathered_.begin() + static_cast<std::ptrdiff_t>(begin));
+  });
   reference_order_ = true;
 }
 

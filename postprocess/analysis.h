@@ -118,11 +118,11 @@ private:
   // every overlap, kept while they provably hold them (see still_holds_contacts in analysis.cpp).
   struct ContactCandidates {
     bool built = false;
-    double reach = 0;                   // search radius: contact range + skin
-    NeighbourLists lists;               // gathered indices
-    std::vector<std::uint32_t> members; // gathered_ at the search
-    std::vector<double> x, y, z;        // positions at the search
-    Gyration gyration;                  // of those positions
+    double reach = 0;                           // search radius: contact range + skin
+    NeighbourLists lists;                       // gathered indices
+    UninitialisedVector<std::uint32_t> members; // gathered_ at the search
+    std::vector<double> x, y, z;                // positions at the search
+    Gyration gyration;                          // of those positions
   };
 
   // `first`: the frame is the first frame (analyse_first).
@@ -170,8 +170,8 @@ private:
   // The frame's ids are the first frame's in its order: every reference particle is there, and the gathered
   // index is the reference index.
   bool reference_order_ = false;
-  std::vector<std::uint32_t> slot_;               // reference index -> gathered index or kAbsent
-  std::vector<std::uint32_t> gathered_;           // gathered index -> reference index
+  UninitialisedVector<std::uint32_t> slot_;       // reference index -> gathered index or kAbsent
+  UninitialisedVector<std::uint32_t> gathered_;   // gathered index -> reference index
   UninitialisedVector<double> gx_, gy_, gz_, gr_; // storage, unless the frame's own arrays serve
   Points current_; // the gathered positions (the frame's own when it is in the order of the reference)
   const double *radius_ = nullptr; // and radii
