@@ -256,8 +256,10 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
     std::string_view fields = line;
     const int count = triclinic ? 3 : 2;
     for (int k = 0; k < count; ++k)
-      if (!parse_double(next_token(fields), row[k]))
-        lines.fail(triclinic ? "expected 'lo hi tilt' numbers" : "expected 'lo hi' numbers", line);
+      if (!parse_double(next_token(fields), row[k]) || !(std::fabs(row[k]) <= kLargestLength))
+        lines.fail(std::string(triclinic ? "expected 'lo hi tilt' numbers" : "expected 'lo hi' numbers") +
+                       " (each " + kLengthRange + ")",
+                   line);
     if (!trim(fields).empty())
       lines.fail("unexpected text after the box bounds", line);
     if (!(row[0] < row[1]))
@@ -502,7 +504,9 @@ private:
       p = scan_integer(token, f.integer[row]);
     } else {
       p = scan_double(token, limit, f.real[row]);
-      if (kKind == Field::Positive && p != nullptr && !(f.real[row] > 0))
+      const double v = f.real[row];
+      if (p != nullptr && !(kKind == Field::Positive ? v >= kSmallestRadius && v <= kLargestLength
+                                                     : std::fabs(v) <= kLargestLength))
         return nullptr;
     }
     return p != nullptr && at_field_end(p) ? p : nullptr;
@@ -543,12 +547,12 @@ private:
     case Field::Int:
       return "an integer from -2147483648 to 2147483647";
     case Field::Positive:
-      return "a finite number > 0";
+      return kRadiusRange;
     case Field::Skip:
     case Field::Real:
       break;
     }
-    return "a finite number";
+    return kLengthRange;
   }
 
   [[noreturn]] void fail(const char *line, std::size_t number, const std::string &what) const {

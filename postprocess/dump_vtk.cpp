@@ -196,15 +196,17 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     const auto bad = [&](const std::string &what) {
       throw InputError(path + ": point " + std::to_string(i) + ": " + what);
     };
-    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2])))
+    if (!(std::fabs(r[0]) <= kLargestLength && std::fabs(r[1]) <= kLargestLength &&
+          std::fabs(r[2]) <= kLargestLength))
       bad("position (" + value_text(r[0]) + ", " + value_text(r[1]) + ", " + value_text(r[2]) +
-          ") is not finite");
+          ") is out of range (accepted: each coordinate " + kLengthRange + ")");
     if (!integer_id && !integral(id, 9e18))
       bad("id " + value_text(id) + " is not an integer of magnitude below 9e18");
     if (!integral(t, 2e9))
       bad("type " + value_text(t) + " is not an integer of magnitude below 2e9");
-    if (!(frame.radius[i] > 0 && std::isfinite(frame.radius[i])))
-      bad(std::string(radius ? "radius " : "diameter ") + value_text(size) + " is not a finite number > 0");
+    if (!(size >= kSmallestRadius && size <= kLargestLength))
+      bad(std::string(radius ? "radius " : "diameter ") + value_text(size) +
+          " is out of range (accepted: " + kRadiusRange + ")");
     frame.id[i] =
         integer_id ? static_cast<std::int64_t>(id_value.ToTypeInt64()) : static_cast<std::int64_t>(id);
     if (type)

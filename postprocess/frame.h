@@ -32,6 +32,14 @@ struct Box {
   void minimum_image(double &dx, double &dy, double &dz) const;
 };
 
+// The lengths that are read: coordinates and box bounds of magnitude up to kLargestLength, radii from
+// kSmallestRadius. The analysis squares lengths, and the determinant of the gyration tensor goes as the
+// sixth power of the compact's size; beyond these it would overflow or underflow.
+inline constexpr double kLargestLength = 1e50, kSmallestRadius = 1e-50;
+// What they accept, for the error messages.
+inline constexpr const char *kLengthRange = "a number from -1e50 to 1e50";
+inline constexpr const char *kRadiusRange = "a number from 1e-50 to 1e50";
+
 struct Frame {
   std::string source;         // file the frame came from
   std::size_t first_line = 0; // line number of its first atom line in a text dump; 0 for VTK files

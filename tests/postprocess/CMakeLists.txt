@@ -66,7 +66,7 @@ cli_test(help "--help" "-DSTDOUT=box +volume of the simulation box.*--volume MET
 cli_test(truncated "${corpus}/truncated.dump" -DFAIL=1
          "-DSTDERR=^[^\n]*truncated.dump:11: unexpected end of file: ITEM: ATOMS announced 3 atoms, found 2: ''\n$")
 cli_test(bad_number "${corpus}/bad_number.dump" -DFAIL=1
-         "-DSTDERR=bad_number.dump:6: bad value '1e999' in column 2 \\(x; accepted: a finite number\\): '1 1e999 0 0 1'")
+         "-DSTDERR=bad_number.dump:6: bad value '1e999' in column 2 \\(x; accepted: a number from -1e50 to 1e50\\): '1 1e999 0 0 1'")
 cli_test(new_ids "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump" -DFAIL=1
          "-DSTDERR=liggghts_periodic.dump:164: step 500: 105 ids are not in the first frame: 21 22 23 24 25 26 27 28 29 30 ... \\(--intersect drops them\\)")
 # A repeated id names both lines (the first frame of a text dump, and a later one).

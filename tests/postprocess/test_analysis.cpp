@@ -631,6 +631,41 @@ TEST(Analysis, MeasuresDoNotDependOnTheNumberOfThreads) {
   EXPECT_NEAR(metrics[0].theta_mean_deg, sum / static_cast<double>(later.size()), 1e-9);
 }
 
+TEST(Analysis, MeasuresAreTheSameAtEveryLengthScaleTheReadersAccept) {
+  // A shrinking, shaken packing and the same scaled by 1e50 / 1.9 (its extent ~1e50) and by 1e-50 (radius
+  // 1e-50, the smallest accepted): the same measures to 1e-12, with the gyration volume (the sixth
+  // power of the size in its determinant) and with the hull.
+  const Frame first = lattice_frame(2000, 1.9, 1, 5);
+  const auto c = centroid(first);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> noise(0, 0.05);
+  Frame later = shrunk(first, 0.9, c.data(), 10);
+  for (std::size_t i = 0; i < later.size(); ++i)
+    later.x[i] += noise(rng), later.y[i] += noise(rng), later.z[i] += noise(rng);
+  const auto scaled = [](Frame f, double s) {
+    for (std::vector<double> *values : {&f.x, &f.y, &f.z, &f.radius})
+      for (double &v : *values)
+        v *= s;
+    f.box.reset();
+    return f;
+  };
+  for (const VolumeMethod volume : {VolumeMethod::Gyration, VolumeMethod::Hull}) {
+    AnalysisOptions options;
+    options.volume = volume;
+    Analysis reference(first, options);
+    const FrameMetrics expected = analyse(reference, later);
+    ASSERT_GT(expected.densification, 0.3);
+    for (const double s : {1e50 / 1.9 / 20, 1e-50}) {
+      Analysis a(scaled(first, s), options);
+      const FrameMetrics m = analyse(a, scaled(later, s));
+      EXPECT_NEAR(m.densification, expected.densification, 1e-12) << s;
+      EXPECT_NEAR(m.variance, expected.variance, 1e-12) << s;
+      EXPECT_NEAR(m.theta_mean_deg, expected.theta_mean_deg, 1e-9) << s;
+      EXPECT_EQ(m.coordination_mean, expected.coordination_mean) << s;
+    }
+  }
+}
+
 // `f` shrunk by `factor` about its centroid at step 10, each coordinate then moved by a normal deviate of
 // `sigma` (seeded by `seed`).
 Frame shrunk_and_shaken(const Frame &f, double factor, double sigma, unsigned seed) {

@@ -144,30 +144,45 @@ TEST(ParseNumber, RandomDigitsAndExponentsAgreeWithStrtod) {
 
 TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
   // The atom parser scans numbers in place, followed by a blank, a newline, "\r\n" or the end of the input:
-  // the same values as strtod.
-  std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(std::size(kEdgeNumbers)) +
+  // the same values as strtod, for coordinates of magnitude up to 1e50; those beyond are refused.
+  std::vector<const char *> numbers;
+  for (const char *number : kEdgeNumbers)
+    if (std::fabs(std::strtod(number, nullptr)) <= 1e50)
+      numbers.push_back(number);
+  ASSERT_EQ(numbers.size(), std::size(kEdgeNumbers) - 2); // 1.7976931348623157e308 and 1e300
+  std::string text = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(numbers.size()) +
                      "\nITEM: ATOMS id x y z radius\n";
   std::size_t id = 0;
-  for (const char *number : kEdgeNumbers) {
+  for (const char *number : numbers) {
     ++id;
     text +=
         std::to_string(id) + "\t" + number + " " + number + "  " + number + " 1" + (id % 2 ? "\n" : "\r\n");
   }
   text.pop_back(); // the last line without its '\n'
   const Frame f = read_text(text).at(0);
-  for (std::size_t k = 0; k < std::size(kEdgeNumbers); ++k) {
-    const double expected = std::strtod(kEdgeNumbers[k], nullptr);
-    EXPECT_EQ(f.x[k], expected) << kEdgeNumbers[k];
-    EXPECT_EQ(f.z[k], expected) << kEdgeNumbers[k];
-    EXPECT_EQ(std::signbit(f.y[k]), std::signbit(expected)) << kEdgeNumbers[k];
+  for (std::size_t k = 0; k < numbers.size(); ++k) {
+    const double expected = std::strtod(numbers[k], nullptr);
+    EXPECT_EQ(f.x[k], expected) << numbers[k];
+    EXPECT_EQ(f.z[k], expected) << numbers[k];
+    EXPECT_EQ(std::signbit(f.y[k]), std::signbit(expected)) << numbers[k];
   }
+  const std::string head =
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id x y z radius\n1 1e50 -1e50 0 ";
+  EXPECT_EQ(read_text(head + "1e-50\n2 0 0 0 1e50\n").at(0).x[0], 1e50);
+  EXPECT_EQ(error_of([&] { read_text(head + "1\n2 0 -1.0000001e50 0 1\n"); }),
+            "mem:7: bad value '-1.0000001e50' in column 3 (y; accepted: a number from -1e50 to 1e50): '2 0 "
+            "-1.0000001e50 0 1'");
+  EXPECT_EQ(error_of([&] { read_text(head + "9.9e-51\n2 0 0 0 1\n"); }),
+            "mem:6: bad value '9.9e-51' in column 5 (radius; accepted: a number from 1e-50 to 1e50): '1 1e50 "
+            "-1e50 0 "
+            "9.9e-51'");
 }
 
 TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
   // The radius column takes the value of the line above when its text is the same: runs of equal texts,
   // texts that share a prefix, texts of 8 bytes and more, radius inside the line and at its end, diameter.
   const char *const radii[] = {
-      "1e-05", "1e-05",    "1e-05",    "2e-05",     "1e-051",     "1e-051",     "0.5",     "0.55",    "0.5",
+      "1e-05", "1e-05",    "1e-05",    "2e-05",     "1e-041",     "1e-041",     "0.5",     "0.55",    "0.5",
       "0.5",   "5",        "5",        "0.0000125", "0.0000125",  "1e-05",      "1.5e-05", "1.5e-05", "1e-5",
       "1e-05", "12345678", "12345678", "1e-05",     "0.00001234", "0.00001234", "1e-05"};
   const std::size_t n = std::size(radii);
@@ -192,9 +207,9 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
   const std::string vertical_tab =
       "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id radius x y z\n"
       "1 0.5 0 0 0\n2 0.5\v 0 0 0\n";
-  EXPECT_EQ(
-      error_of([&] { read_text(vertical_tab); }),
-      "mem:7: bad value '0.5\\x0b' in column 2 (radius; accepted: a finite number > 0): '2 0.5\\x0b 0 0 0'");
+  EXPECT_EQ(error_of([&] { read_text(vertical_tab); }),
+            "mem:7: bad value '0.5\\x0b' in column 2 (radius; accepted: a number from 1e-50 to 1e50): '2 "
+            "0.5\\x0b 0 0 0'");
   // A bad text after a run of good ones is still read, and reported.
   std::string bad = head + "id x y z radius\n";
   for (std::size_t k = 1; k < n; ++k)
@@ -202,7 +217,7 @@ TEST(TextReader, ReadsRepeatedRadiusTextAsTheValueOfThatText) {
   bad += std::to_string(n) + " 0 0 0 1e-05x\n";
   EXPECT_EQ(error_of([&] { read_text(bad); }),
             "mem:" + std::to_string(n + 5) +
-                ": bad value '1e-05x' in column 5 (radius; accepted: a finite number > 0): '" +
+                ": bad value '1e-05x' in column 5 (radius; accepted: a number from 1e-50 to 1e50): '" +
                 std::to_string(n) + " 0 0 0 1e-05x'");
 }
 
@@ -525,8 +540,8 @@ TEST(TextReader, ParallelParsingGivesTheSameFramesAndTheFirstBadLine) {
                   message)
             << threads << " threads, streamed " << streamed;
   };
-  expect_error(
-      "mem:70010: bad value '-2' in column 9 (radius; accepted: a finite number > 0): '1 1 0 0 0 0 0 0 -2'");
+  expect_error("mem:70010: bad value '-2' in column 9 (radius; accepted: a number from 1e-50 to 1e50): '1 1 "
+               "0 0 0 0 0 0 -2'");
   // One more in the first part of every split: it wins over the later parts.
   replace_line(20010, "1 1 0 0 0 0 0 0 1 1");
   expect_error("mem:20010: more than 9 columns: '1 1 0 0 0 0 0 0 1 1'");
@@ -696,9 +711,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy pp pp pp\n",
                  "mem:3: expected 'xy xz yz' in triclinic box bounds: 'xy pp pp pp'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 x\n",
-                 "mem:5: expected 'lo hi' numbers: '0 x'"},
+                 "mem:5: expected 'lo hi' numbers (each a number from -1e50 to 1e50): '0 x'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n-2e50 1\n",
+                 "mem:5: expected 'lo hi' numbers (each a number from -1e50 to 1e50): '-2e50 1'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy xz yz pp pp ff\n0 1\n",
-                 "mem:4: expected 'lo hi tilt' numbers: '0 1'"},
+                 "mem:4: expected 'lo hi tilt' numbers (each a number from -1e50 to 1e50): '0 1'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1 2\n",
                  "mem:4: unexpected text after the box bounds: '0 1 2'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n",
@@ -727,18 +744,21 @@ INSTANTIATE_TEST_SUITE_P(
                  "mem:11: expected 5 columns, found 3: '2 0 0'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 1 7\n",
                  "mem:10: more than 5 columns: '1 0 0 0 1 7'"},
-        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0x 0 1\n",
-                 "mem:10: bad value '0x' in column 3 (y; accepted: a finite number): '1 0 0x 0 1'"},
+        BadInput{
+            HEAD "ITEM: ATOMS id x y z radius\n1 0 0x 0 1\n",
+            "mem:10: bad value '0x' in column 3 (y; accepted: a number from -1e50 to 1e50): '1 0 0x 0 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1.5 0 0 0 1\n",
                  "mem:10: bad value '1.5' in column 1 (id; accepted: an integer from -9223372036854775808 to "
                  "9223372036854775807): '1.5 0 0 0 1'"},
         BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 -1\n",
-                 "mem:10: bad value '-1' in column 5 (radius; accepted: a finite number > 0): '1 0 0 0 -1'"},
-        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 nan 1\n",
-                 "mem:10: bad value 'nan' in column 4 (z; accepted: a finite number): '1 0 0 nan 1'"},
+                 "mem:10: bad value '-1' in column 5 (radius; accepted: a number from 1e-50 to 1e50): '1 0 0 "
+                 "0 -1'"},
         BadInput{
-            HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 inf\n",
-            "mem:10: bad value 'inf' in column 5 (radius; accepted: a finite number > 0): '1 0 0 0 inf'"},
+            HEAD "ITEM: ATOMS id x y z radius\n1 0 0 nan 1\n",
+            "mem:10: bad value 'nan' in column 4 (z; accepted: a number from -1e50 to 1e50): '1 0 0 nan 1'"},
+        BadInput{HEAD "ITEM: ATOMS id x y z radius\n1 0 0 0 inf\n",
+                 "mem:10: bad value 'inf' in column 5 (radius; accepted: a number from 1e-50 to 1e50): '1 0 "
+                 "0 0 inf'"},
         BadInput{HEAD "ITEM: ATOMS id x y z ix radius\n1 0 0 0 3000000000 1\n",
                  "mem:10: bad value '3000000000' in column 5 (ix; accepted: an integer from -2147483648 to "
                  "2147483647): '1 0 0 0 3000000000 1'"},
@@ -759,11 +779,12 @@ TEST(TextReader, MessagesShowControlCharactersAndShortenLongValues) {
   // A NUL cut the message short, a carriage return garbled it, a byte-order mark hid in it, a long bad
   // value made it as long (found by adversarial testing).
   const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z radius\n";
-  EXPECT_EQ(error_of([&] { read_text(head + std::string("1 0\0 1 1 0.5\n", 14)); }),
-            "mem:6: bad value '0\\0' in column 2 (x; accepted: a finite number): '1 0\\0 1 1 0.5'");
   EXPECT_EQ(
-      error_of([&] { read_text(head + "1 1.5\r0\x01 1 1 0.5\n"); }),
-      "mem:6: bad value '1.5\\r0\\x01' in column 2 (x; accepted: a finite number): '1 1.5\\r0\\x01 1 1 0.5'");
+      error_of([&] { read_text(head + std::string("1 0\0 1 1 0.5\n", 14)); }),
+      "mem:6: bad value '0\\0' in column 2 (x; accepted: a number from -1e50 to 1e50): '1 0\\0 1 1 0.5'");
+  EXPECT_EQ(error_of([&] { read_text(head + "1 1.5\r0\x01 1 1 0.5\n"); }),
+            "mem:6: bad value '1.5\\r0\\x01' in column 2 (x; accepted: a number from -1e50 to 1e50): '1 "
+            "1.5\\r0\\x01 1 1 0.5'");
   EXPECT_EQ(error_of([&] { read_text("\xEF\xBB\xBF" + head); }),
             "mem:1: expected 'ITEM: TIMESTEP' at the start of a frame: '\\ufeffITEM: TIMESTEP'");
   const std::string message =

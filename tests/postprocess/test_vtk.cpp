@@ -215,15 +215,25 @@ TEST(VtkReader, ErrorsNameTheFile) {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::string bad_x = with_point("x_1.vtp", nan, 2, 1, 1);
-  EXPECT_EQ(vtk_error(bad_x), bad_x + ": point 1: position (nan, 1, 2) is not finite");
+  EXPECT_EQ(vtk_error(bad_x), bad_x + ": point 1: position (nan, 1, 2) is out of range (accepted: each "
+                                      "coordinate a number from -1e50 to 1e50)");
+  const std::string far_x = with_point("far_1.vtp", -2e50, 2, 1, 1);
+  EXPECT_EQ(vtk_error(far_x),
+            far_x + ": point 1: position (-2e+50, 1, 2) is out of range (accepted: each coordinate a "
+                    "number from -1e50 to 1e50)");
   const std::string bad_id = with_point("id_1.vtp", 0, 2.5, 1, 1);
   EXPECT_EQ(vtk_error(bad_id), bad_id + ": point 1: id 2.5 is not an integer of magnitude below 9e18");
   const std::string bad_type = with_point("t_1.vtp", 0, 2, 1e10, 1);
   EXPECT_EQ(vtk_error(bad_type), bad_type + ": point 1: type 1e+10 is not an integer of magnitude below 2e9");
   const std::string bad_radius = with_point("r_2.vtp", 0, 2, 1, -0.5);
-  EXPECT_EQ(vtk_error(bad_radius), bad_radius + ": point 1: radius -0.5 is not a finite number > 0");
+  EXPECT_EQ(vtk_error(bad_radius),
+            bad_radius + ": point 1: radius -0.5 is out of range (accepted: a number from 1e-50 to 1e50)");
+  const std::string tiny_radius = with_point("tiny_2.vtp", 0, 2, 1, 9e-51);
+  EXPECT_EQ(vtk_error(tiny_radius),
+            tiny_radius + ": point 1: radius 9e-51 is out of range (accepted: a number from 1e-50 to 1e50)");
   const std::string bad_diameter = with_point("d_1.vtp", 0, 2, 1, 0, "diameter");
-  EXPECT_EQ(vtk_error(bad_diameter), bad_diameter + ": point 1: diameter 0 is not a finite number > 0");
+  EXPECT_EQ(vtk_error(bad_diameter),
+            bad_diameter + ": point 1: diameter 0 is out of range (accepted: a number from 1e-50 to 1e50)");
   // Arrays missing or not one value per point, and a step too large for the file name.
   const std::string no_id = two_points("n_1.vtp", 1, {{"ids", 1, {1, 2}}, {"radius", 1, {1, 1}}});
   EXPECT_EQ(vtk_error(no_id), no_id + ": no point array 'id'");
