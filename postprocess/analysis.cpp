@@ -254,11 +254,6 @@ template <class Step> auto in_frame(const Frame &frame, const Step &step) {
   }
 }
 
-NeighbourLists search(const Frame &frame, const Points &points, const Box *box, double cutoff,
-                      unsigned threads) {
-  return in_frame(frame, [&] { return find_neighbours(points, box, cutoff, threads); });
-}
-
 double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 #if defined(SINTER_LIBMVEC)
@@ -476,12 +471,12 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   gyration0_ = gyration(points, options.threads);
   const Box *box = periodic_box(ref.box);
   // The reference is in the order of the search's cells: in a free compact they serve again. Too many
-  // pairs name the option that sets the cutoff.
+  // pairs or too narrow a box name the option that sets the cutoff.
   const auto reference_pairs = [&](const auto &find) {
     return in_frame(first, [&] {
       try {
         return find();
-      } catch (const TooManyPairs &e) {
+      } catch (const CutoffTooLarge &e) {
         throw InputError(std::string(e.what()) + ": --cutoff " + format_number(options.cutoff_factor) +
                          " mean radii (" + format_number(cutoff_) + ") is too large");
       }
@@ -668,7 +663,15 @@ const NeighbourLists &Analysis::candidates(const Frame &frame, const Points &poi
     return c.lists;
   // Periodic boxes search every frame, for the contact range itself.
   c.reach = box != nullptr ? contact_range : contact_range + kSkin * mean_radius_;
-  c.lists = search(frame, points, box, c.reach, options_.threads);
+  c.lists = in_frame(frame, [&] {
+    try {
+      return find_neighbours(points, box, c.reach, options_.threads);
+    } catch (const CutoffTooLarge &e) {
+      throw InputError(
+          std::string(e.what()) + " (the search for contacts: twice the largest radius of this frame" +
+          (box != nullptr ? "" : " and a skin of " + format_number(kSkin) + " mean radii") + ")");
+    }
+  });
   ++neighbour_searches_;
   c.members = gathered_;
   c.x.assign(points.x, points.x + points.n);

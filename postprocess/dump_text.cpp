@@ -169,7 +169,8 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
     lines.fail("no 'id' column", line);
   // Positions by LAMMPS' names, of one kind along all three axes (a scaled position needs the other two
   // in a tilted box): kinds[scaled][wrapped][axis], unscaled xu (else x) or scaled xsu (else xs). When
-  // both kinds are there, the one unwrapped along more axes wins, the unscaled one on a tie.
+  // both kinds are there, the one unwrapped along more axes wins, the unscaled one on a tie; a kind is
+  // unwrapped along an axis by its u column, by image flags, or when the axis is not periodic.
   const Column kinds[2][2][3] = {
       {{Column::Xu, Column::Yu, Column::Zu}, {Column::X, Column::Y, Column::Z}},
       {{Column::Xsu, Column::Ysu, Column::Zsu}, {Column::Xs, Column::Ys, Column::Zs}}};
@@ -178,7 +179,10 @@ Layout make_layout(std::string_view names, const LineReader &lines, std::string_
   const auto along = [&](int kind, int d) { return has(kinds[kind][0][d]) || has(kinds[kind][1][d]); };
   const auto complete = [&](int kind) { return along(kind, 0) && along(kind, 1) && along(kind, 2); };
   const auto unwrapped_axes = [&](int kind) {
-    return has(kinds[kind][0][0]) + has(kinds[kind][0][1]) + has(kinds[kind][0][2]);
+    int axes = 0;
+    for (int d = 0; d < 3; ++d)
+      axes += has(kinds[kind][0][d]) || has(image[d]) || box == nullptr || !box->periodic[d];
+    return axes;
   };
   for (int d = 0; d < 3; ++d)
     if (!along(0, d) && !along(1, d))

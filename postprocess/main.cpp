@@ -47,8 +47,8 @@ The first frame is the reference. CSV columns (one row per frame):
                        box       volume of the simulation box (periodic compact)
                      default: box if the first frame's box is periodic along x, y and z, else gyration
   variance           population variance of the distances of the neighbour pairs fixed in the first
-                     frame (r_ij < cutoff * mean radius), in units of the first frame's mean radius
-                     (dump length units with --raw-variance)
+                     frame (r_ij < cutoff * mean radius), the distances in units of the first frame's
+                     mean radius, the variance in its square (dump length units with --raw-variance)
   theta_mean_deg     mean angle between each displacement since the first frame and the vector from the
                      initial position to the initial centroid; over particles that moved more than 1e-6
                      mean radii and are not at the centroid (empty when none)

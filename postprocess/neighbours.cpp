@@ -100,8 +100,8 @@ Cloud make_cloud(const Points &p, const Box *box, double cutoff) {
   double margin[3];
   for (int d = 0; d < 3; ++d) {
     if (b.periodic[d] && !(b.width(d) > 2 * cutoff))
-      throw InputError("periodic box width " + format_number(b.width(d)) + " along " + "xyz"[d] +
-                       " is not larger than twice the search cutoff " + format_number(cutoff));
+      throw CutoffTooLarge("periodic box width " + format_number(b.width(d)) + " along " + "xyz"[d] +
+                           " is not larger than twice the search cutoff " + format_number(cutoff));
     margin[d] = cutoff / b.width(d);
   }
   const double lx = b.length(0), ly = b.length(1), lz = b.length(2);
@@ -153,9 +153,9 @@ void check_particle_count(std::size_t particles) {
   if (particles >= UINT32_MAX)
     throw InputError("too many particles for the neighbour search: " + std::to_string(particles));
 }
-TooManyPairs too_many_pairs(const std::string &pairs) {
-  return TooManyPairs(pairs + " neighbour pairs within the cutoff: more than the " +
-                      std::to_string(UINT32_MAX) + " the lists hold");
+CutoffTooLarge too_many_pairs(const std::string &pairs) {
+  return CutoffTooLarge(pairs + " neighbour pairs within the cutoff: more than the " +
+                        std::to_string(UINT32_MAX) + " the lists hold");
 }
 void check_pair_count(std::size_t pairs) {
   if (pairs >= UINT32_MAX)

@@ -12,8 +12,9 @@
 
 namespace sinter {
 
-// More pairs within the cutoff than the lists hold (they index them with 32 bits).
-struct TooManyPairs : InputError {
+// A cutoff too large for the search: more pairs within it than the lists hold (they index them with 32
+// bits), or a periodic box not wider than twice the cutoff.
+struct CutoffTooLarge : InputError {
   using InputError::InputError;
 };
 
@@ -96,7 +97,7 @@ NeighbourLists find_sorted_neighbours(const Points &points, Binning cells, doubl
 
 // All unordered pairs of points closer than `cutoff`, each once as a neighbour j > i of particle i. Along
 // the periodic directions of `box` (may be null) distances follow the minimum-image convention; the box
-// must then be wider than 2 * cutoff there (InputError otherwise). Points that fill their bounding box
+// must then be wider than 2 * cutoff there (CutoffTooLarge otherwise). Points that fill their bounding box
 // are binned into a uniform grid (exact for the fixed cutoff); sparse sets with far outliers go to a
 // kd-tree; both give the same pairs. Queries run on `threads` threads.
 NeighbourLists find_neighbours(const Points &points, const Box *box, double cutoff, unsigned threads);

@@ -413,6 +413,38 @@ TEST(Neighbours, RejectsPeriodicBoxesNarrowerThanTwoCutoffs) {
             "periodic box width 3 along y is not larger than twice the search cutoff 2");
 }
 
+TEST(Periodic, ABoxTooNarrowForTheSearchNamesTheCutoffOrTheContactSearch) {
+  // Two spheres of radius 1 in a periodic cube: 7 wide in the first frame (more than twice r_c = 3 R),
+  // shrunk to 3.9 in the next (less than twice the contact range 2 R); 5 wide from the start is too
+  // narrow for r_c itself.
+  const auto frame = [](double width, std::int64_t step) {
+    Frame f;
+    f.resize(2);
+    f.source = "p.dump";
+    f.step = step;
+    f.id = {1, 2};
+    f.x = {0.1 * width, 0.6 * width};
+    f.y = {0.5, 0.5};
+    f.z = {0.5, 0.5};
+    f.radius = {1, 1};
+    Box box;
+    box.hi = {width, width, width};
+    box.periodic = {true, true, true};
+    f.box = box;
+    return f;
+  };
+  EXPECT_EQ(
+      error_of([&] { Analysis a(frame(5, 0), AnalysisOptions{}); }),
+      "p.dump: step 0: periodic box width 5 along x is not larger than twice the search cutoff 3: --cutoff 3 "
+      "mean radii (3) is too large");
+  Analysis a(frame(7, 0), AnalysisOptions{});
+  EXPECT_EQ(analyse(a, frame(7, 0)).coordination_mean, 0);
+  EXPECT_EQ(error_of([&] { analyse(a, frame(3.9, 10)); }),
+            "p.dump: step 10: periodic box width 3.9 along x is not larger than twice the search cutoff 2 "
+            "(the search "
+            "for contacts: twice the largest radius of this frame)");
+}
+
 TEST(Periodic, PairAcrossTheBoundaryAndWrappedDisplacement) {
   // Two spheres of radius 1 at x = 0.5 and 9.5 in a 10-periodic box: 1 apart through the boundary.
   Frame f;

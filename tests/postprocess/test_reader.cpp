@@ -369,6 +369,27 @@ TEST(TextReader, ReadsScaledPositionsWithAndWithoutImageFlags) {
   EXPECT_GT(outside, 0); // the test really exercised the image flags
 }
 
+TEST(TextReader, PositionsOfTwoKindsUnwrappedAlongAsManyAxesAreTheUnscaledOnes) {
+  // The two kinds disagree: unscaled (1, 2, 3) with image flags (1, 0, 0), scaled 0.5 of the edges 10.
+  // An axis counts as unwrapped by its u column, by image flags, or by not being periodic (found by an
+  // independent check: x + ix lost to xsu in a periodic box, x to xsu in a free one).
+  const auto position = [](const std::string &flags, const std::string &columns, const std::string &values) {
+    const Frame f =
+        read_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS " + flags +
+                  "\n0 10\n0 10\n0 10\nITEM: ATOMS id " + columns + " radius\n1 " + values + " 0.5\n")
+            .at(0);
+    return std::array<double, 3>{f.x[0], f.y[0], f.z[0]};
+  };
+  using P = std::array<double, 3>;
+  const std::string both = "x y z ix iy iz xsu ysu zsu", values = "1 2 3 1 0 0 0.5 0.5 0.5";
+  EXPECT_EQ(position("pp pp pp", both, values), (P{11, 2, 3})); // 3 axes each: a tie
+  EXPECT_EQ(position("ff ff ff", "x y z xsu ysu zsu", "1 2 3 0.5 0.5 0.5"), (P{1, 2, 3}));
+  EXPECT_EQ(position("pp ff ff", "x y z ix xsu ysu zsu", "1 2 3 1 0.5 0.5 0.5"), (P{11, 2, 3}));
+  EXPECT_EQ(position("pp ff ff", "x y z xsu ysu zsu", "1 2 3 0.5 0.5 0.5"), (P{5, 5, 5})); // 2 axes to 3
+  EXPECT_EQ(position("pp pp pp", "x y z xsu ysu zsu", "1 2 3 0.5 0.5 0.5"), (P{5, 5, 5})); // 0 to 3
+  EXPECT_EQ(position("pp pp pp", "xs ys zs ix iy iz xu yu zu", "0.5 0.5 0.5 1 0 0 1 2 3"), (P{1, 2, 3}));
+}
+
 TEST(TextReader, ReadsScaledPositionsInTriclinicBoxes) {
   // The box of UnwrapsTriclinicBoxesWithTilt (lo 0, edges 10, xy = 1, xz = -1, yz = 0.5).
   const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
