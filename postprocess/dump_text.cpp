@@ -2,6 +2,7 @@
 
 #include "byte_words.h"
 #include "cpu.h"
+#include "format.h"
 #include "parallel.h"
 #include "parse_number.h"
 #include "token_index.h"
@@ -771,15 +772,27 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
       r[1] = s[1] * b.length(1) + s[2] * b.yz;
       r[2] = s[2] * b.length(2);
     };
+    bool out_of_range = false; // a position beyond kLargestLength, which the values read were not
     for (std::size_t i = 0; i < n; ++i) {
       double *const position[3] = {&frame.x[i], &frame.y[i], &frame.z[i]};
       double shift[3], moved[3];
       for (int d = 0; d < 3; ++d)
         shift[d] = layout.scaled ? *position[d] + flag(d, i) : flag(d, i);
       along_edges(shift, moved);
-      for (int d = 0; d < 3; ++d)
+      for (int d = 0; d < 3; ++d) {
         *position[d] = layout.scaled ? b.lo[d] + moved[d] : *position[d] + moved[d];
+        out_of_range |= !(std::fabs(*position[d]) <= kLargestLength);
+      }
     }
+    for (std::size_t i = 0; i < n && out_of_range; ++i)
+      if (!(std::fabs(frame.x[i]) <= kLargestLength && std::fabs(frame.y[i]) <= kLargestLength &&
+            std::fabs(frame.z[i]) <= kLargestLength))
+        lines.fail_at(frame.first_line + i,
+                      std::string(layout.scaled ? "position from the scaled columns"
+                                                : "position unwrapped by the image flags") +
+                          " is out of range (accepted: each coordinate " + kLengthRange + ")",
+                      "(" + format_number(frame.x[i]) + ", " + format_number(frame.y[i]) + ", " +
+                          format_number(frame.z[i]) + ")");
   }
   frame.unwrapped = true;
   if (frame.box)

@@ -390,6 +390,22 @@ TEST(TextReader, PositionsOfTwoKindsUnwrappedAlongAsManyAxesAreTheUnscaledOnes) 
   EXPECT_EQ(position("pp pp pp", "xs ys zs ix iy iz xu yu zu", "0.5 0.5 0.5 1 0 0 1 2 3"), (P{1, 2, 3}));
 }
 
+TEST(TextReader, PositionsMovedOutOfRangeByImageFlagsOrScaledColumnsNameTheirLine) {
+  // Values in range (a box edge of 1e50, image flag 2 or a scaled 2) that make a position beyond 1e50.
+  const std::string head =
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1e50\n0 "
+      "1\n0 1\nITEM: ATOMS id ";
+  EXPECT_EQ(error_of([&] { read_text(head + "x y z ix radius\n1 1 0.5 0.5 0 1\n2 1 0.5 0.5 2 1\n"); }),
+            "mem:11: position unwrapped by the image flags is out of range (accepted: each coordinate a "
+            "number from "
+            "-1e50 to 1e50): '(2e+50, 0.5, 0.5)'");
+  EXPECT_EQ(error_of([&] { read_text(head + "xsu ysu zsu radius\n1 2 0.5 0.5 1\n2 0.5 0.5 0.5 1\n"); }),
+            "mem:10: position from the scaled columns is out of range (accepted: each coordinate a number "
+            "from -1e50 "
+            "to 1e50): '(2e+50, 0.5, 0.5)'");
+  EXPECT_EQ(read_text(head + "x y z ix radius\n1 1 0.5 0.5 0 1\n2 1 0.5 0.5 -1 1\n").at(0).x[1], 1 - 1e50);
+}
+
 TEST(TextReader, ReadsScaledPositionsInTriclinicBoxes) {
   // The box of UnwrapsTriclinicBoxesWithTilt (lo 0, edges 10, xy = 1, xz = -1, yz = 0.5).
   const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
