@@ -29,6 +29,22 @@ std::string extension(const std::string &path) {
   return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
 }
 
+} // namespace
+
+std::string vtk_message_text(std::string text) {
+  // The first line says where in VTK ("ERROR: In FILE, line N", "Generic Warning: In ...").
+  if (const auto line_end = text.find('\n');
+      line_end != std::string::npos && text.substr(0, line_end).find(", line ") != std::string::npos)
+    text = text.substr(line_end + 1);
+  if (const auto prefix = text.find("): "); prefix != std::string::npos && text.rfind("vtk", 0) == 0)
+    text = text.substr(prefix + 3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    text.pop_back();
+  return text;
+}
+
+namespace {
+
 // VTK's output window while a frame is read: keeps the first error (or else warning) of the readers
 // and the objects inside them, instead of printing it; read_vtk_frame turns it into an InputError.
 class KeepingOutputWindow : public vtkOutputWindow {
@@ -41,18 +57,7 @@ public:
   void DisplayDebugText(const char *) override {}
   // The message of the first error, else of the first warning, without VTK's "ERROR: In FILE, line N"
   // and "vtkClass (0x...): " prefixes; empty when there was none.
-  std::string message() const {
-    std::string text = !error.empty() ? error : warning;
-    // The first line says where in VTK ("ERROR: In FILE, line N", "Generic Warning: In ...").
-    if (const auto line_end = text.find('\n');
-        line_end != std::string::npos && text.substr(0, line_end).find(", line ") != std::string::npos)
-      text = text.substr(line_end + 1);
-    if (const auto prefix = text.find("): "); prefix != std::string::npos && text.rfind("vtk", 0) == 0)
-      text = text.substr(prefix + 3);
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      text.pop_back();
-    return text;
-  }
+  std::string message() const { return vtk_message_text(!error.empty() ? error : warning); }
 
 private:
   static void keep(std::string &first, const char *text) {

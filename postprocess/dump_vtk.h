@@ -16,4 +16,8 @@ bool is_vtk_file(const std::string &path);
 // VTK's own printing of warnings and errors).
 void read_vtk_frame(const std::string &path, Frame &frame);
 
+// A message of VTK's error or warning macros without their "ERROR: In FILE, line N" line and
+// "vtkClass (0x...): " prefix, and without trailing blanks.
+std::string vtk_message_text(std::string text);
+
 } // namespace sinter

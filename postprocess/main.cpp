@@ -1,5 +1,6 @@
 // sinter-post: agglomeration measures (Wang & Chen 2012, Sect. 3) of a series of LIGGGHTS dumps.
 #include "analysis.h"
+#include "dump_vtk.h"
 #include "format.h"
 #include "parse_number.h"
 #include "series.h"
@@ -9,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -290,9 +292,12 @@ int run(int argc, char **argv) {
 
   options.volume =
       volume.value_or(frame.box && frame.box->all_periodic() ? VolumeMethod::Box : VolumeMethod::Gyration);
+  // The .vtp files are written while the next frame is read and analysed, but for VTK inputs.
   std::optional<sinter::VtkSeriesWriter> vtk;
   if (!vtk_dir.empty())
     vtk.emplace(vtk_dir);
+  const bool vtk_inputs = std::any_of(dumps.begin(), dumps.end(),
+                                      [](const std::string &path) { return sinter::is_vtk_file(path); });
   options.particle_fields = vtk.has_value();
   std::ofstream csv_file;
   const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && !vtk);
@@ -337,6 +342,8 @@ int run(int argc, char **argv) {
     if (vtk) {
       const auto start = Clock::now();
       vtk->write(m.step, dt ? time : static_cast<double>(m.step), fields);
+      if (vtk_inputs) // VTK is not used on two threads at once
+        vtk->wait();
       t.vtk += seconds_since(start);
     }
     progress.update(frames, frame);

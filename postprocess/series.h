@@ -23,8 +23,8 @@ public:
   // frame of a run and the first of the next, dumped by two dump commands) is skipped and counted.
   // Throws InputError when the steps go backwards.
   bool next(Frame &frame);
-  // The frames skipped so far for repeating the step before them, and the first of them ("FILE: step
-  // S"; empty when none).
+  // The frames skipped so far for repeating the step before them, and the first of them ("FILE:LINE:
+  // step S", no line for a VTK file; empty when none).
   std::size_t repeated_steps() const { return repeated_steps_; }
   const std::string &first_repeated() const { return first_repeated_; }
   // Whether the frames read from now on take the type column of text dumps (the default); see

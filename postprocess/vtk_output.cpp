@@ -1,16 +1,20 @@
 #include "vtk_output.h"
 
+#include "dump_vtk.h"
 #include "format.h"
 #include "frame.h"
 
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -32,6 +36,17 @@ void add_array(vtkPolyData *data, const char *name, const std::vector<T> &values
   data->GetPointData()->AddArray(array);
 }
 
+// The error messages of the objects it observes, joined by "; ".
+class KeptErrors : public vtkCommand {
+public:
+  static KeptErrors *New() { return new KeptErrors; }
+  void Execute(vtkObject *, unsigned long, void *data) override {
+    if (data != nullptr)
+      text += (text.empty() ? "" : "; ") + vtk_message_text(static_cast<const char *>(data));
+  }
+  std::string text;
+};
+
 } // namespace
 
 VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(directory)) {
@@ -41,9 +56,20 @@ VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(d
     throw InputError(directory_ + ": cannot create directory: " + error.message());
 }
 
+VtkSeriesWriter::~VtkSeriesWriter() {
+  if (writing_.valid())
+    writing_.wait(); // its error, if any, is lost with the one that ends the run
+}
+
+void VtkSeriesWriter::wait() {
+  if (writing_.valid())
+    writing_.get();
+}
+
 void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields &f) {
+  wait();
   const auto n = static_cast<vtkIdType>(f.id.size());
-  vtkNew<vtkPolyData> data;
+  vtkSmartPointer<vtkPolyData> data = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(n);
@@ -76,18 +102,30 @@ void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields
   data->GetPointData()->SetActiveScalars("coordination");
 
   const std::string name = "sinter_" + std::to_string(step) + ".vtp";
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName((directory_ + "/" + name).c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToLZ4();
-  writer->EncodeAppendedDataOff(); // raw bytes, not base64: a third smaller, and much faster to write
-  if (writer->Write() != 1)
-    throw InputError(directory_ + "/" + name + ": cannot write");
   written_.emplace_back(time, name);
+  writing_ = std::async(std::launch::async, [data, path = directory_ + "/" + name] {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    // Its errors (and its executive's) come to this thread, not to VTK's output window (shared by all
+    // threads). Write() returns 1 when it could not open the file: the errors tell.
+    vtkNew<KeptErrors> errors, pipeline_errors; // the pipeline's repeat the writer's at length
+    writer->AddObserver(vtkCommand::ErrorEvent, errors);
+    writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipeline_errors);
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToLZ4();
+    writer->EncodeAppendedDataOff(); // raw bytes, not base64: a third smaller, and much faster to write
+    const bool written = writer->Write() == 1;
+    const std::string why = !errors->text.empty()
+                                ? errors->text
+                                : pipeline_errors->text.substr(0, pipeline_errors->text.find('\n'));
+    if (!written || !why.empty())
+      throw InputError(path + ": cannot write" + (why.empty() ? "" : ": " + why));
+  });
 }
 
-void VtkSeriesWriter::finish() const {
+void VtkSeriesWriter::finish() {
+  wait();
   const std::string path = directory_ + "/sinter.pvd";
   std::ofstream out(path);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";

@@ -3,23 +3,35 @@
 
 #include "analysis.h"
 
+#include <future>
 #include <string>
 #include <vector>
 
 namespace sinter {
 
+// The files are compressed and written on a thread of their own, one at a time, while the caller goes on
+// (with the next frame): write() returns once it has copied the fields. The caller must not use VTK (read
+// VTK files) while a file is written, but after wait().
 class VtkSeriesWriter {
 public:
   // Creates `directory` if needed.
   explicit VtkSeriesWriter(std::string directory);
-  // Writes DIRECTORY/sinter_STEP.vtp; `time` goes into the collection (the step when there is no --dt).
+  VtkSeriesWriter(const VtkSeriesWriter &) = delete;
+  VtkSeriesWriter &operator=(const VtkSeriesWriter &) = delete;
+  // Waits for a file still being written.
+  ~VtkSeriesWriter();
+  // Starts writing DIRECTORY/sinter_STEP.vtp, after the file before it is written (an error of that one
+  // comes here); `time` goes into the collection (the step when there is no --dt).
   void write(std::int64_t step, double time, const ParticleFields &fields);
-  // Writes DIRECTORY/sinter.pvd listing the frames written so far.
-  void finish() const;
+  // Waits for the file being written; its error comes here.
+  void wait();
+  // Waits for the last file (its error comes here), then writes DIRECTORY/sinter.pvd listing the frames.
+  void finish();
 
 private:
   std::string directory_;
   std::vector<std::pair<double, std::string>> written_; // time, file name
+  std::future<void> writing_;                           // the file being written
 };
 
 } // namespace sinter

@@ -121,6 +121,15 @@ cli_test(vtk_types "${data}/liggghts_periodic.dump|--vtk|${out}/vtk_types" -DFIL
          "-DFILE_REGEX=Name=\"type\" format=\"appended\" RangeMin=\"1\"")
 cli_test(vtk_series "${data}/liggghts_periodic.dump|--vtk|${out}/vtk|--dt|2e-6" -DFILE=${out}/vtk/sinter.pvd
          "-DFILE_REGEX=timestep=\"0\" part=\"0\" file=\"sinter_0.vtp\".*timestep=\"0\\.003[0-9]*\" part=\"0\" file=\"sinter_1500.vtp\"")
+# VTK inputs and output (the .vtp files then written one after the other, VTK not being used on two threads).
+cli_test(vtk_in_and_out "${data}/liggghts_periodic_0.vtp|${data}/liggghts_periodic_1500.vtp|--vtk|${out}/vtk_io"
+         -DFILE=${out}/vtk_io/sinter.pvd
+         "-DFILE_REGEX=file=\"sinter_0.vtp\"/>\n[^\n]*file=\"sinter_1500.vtp\"/>\n  </Collection>")
+# A .vtp that cannot be written (written while the next frame is analysed) stops the run naming it and
+# VTK's reason; VTK's writer had returned success, so the run had ended with status 0.
+file(MAKE_DIRECTORY ${out}/blocked_vtk/sinter_10.vtp)
+cli_test(vtk_cannot_write "${corpus}/simple.dump|--vtk|${out}/blocked_vtk" -DFAIL=1 -DSTATUS=1
+         "-DSTDERR=^[^\n]*blocked_vtk/sinter_10.vtp: cannot write: Error opening output file [^\n]*; Error code \"Is a directory\"\n$")
 
 # The progress line appears only on a terminal: `script` runs sinter-post on a pseudo-terminal.
 find_program(SCRIPT_COMMAND script)
