@@ -1,5 +1,5 @@
 # sinter-post: agglomeration measures of LIGGGHTS dumps (docs/sinter-post.md).
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOLegacy IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOLegacy IOXML)
 find_package(Qhull REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
@@ -36,16 +36,24 @@ set_source_files_properties(analysis.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-e
 target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB PkgConfig::LIBDEFLATE
                                                nanoflann::nanoflann Threads::Threads)
 # glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the angles theta, 4 at a time:
-# its AVX2 atan2 came with glibc 2.35, so the check links a call of it, not just the library.
-include(CheckCXXSourceCompiles)
+# its AVX2 atan2 came with glibc 2.35. The check runs a call of it on this machine against std::atan2, in
+# 4 different lanes: clang 14 at -O0 or with -fsanitize=undefined passes the vectors in memory, where
+# libmvec does not read them (theta came out 45 degrees in every frame); the scalar loop serves then.
+include(CheckCXXSourceRuns)
 set(CMAKE_REQUIRED_LIBRARIES mvec)
-check_cxx_source_compiles("
+check_cxx_source_runs("
+#include <cmath>
 #include <immintrin.h>
 extern \"C\" [[gnu::target(\"avx2\")]] __m256d _ZGVdN4vv_atan2(__m256d, __m256d);
-[[gnu::target(\"avx2\")]] double first(double y, double x) {
-  return _mm256_cvtsd_f64(_ZGVdN4vv_atan2(_mm256_set1_pd(y), _mm256_set1_pd(x)));
+[[gnu::target(\"avx2\")]] int wrong_lanes() {
+  alignas(32) double y[4] = {1, -2, 0.5, 3}, x[4] = {1, 1, -4, -0.25}, angle[4];
+  _mm256_store_pd(angle, _ZGVdN4vv_atan2(_mm256_load_pd(y), _mm256_load_pd(x)));
+  int wrong = 0;
+  for (int k = 0; k < 4; ++k)
+    wrong += !(std::fabs(angle[k] - std::atan2(y[k], x[k])) < 1e-14);
+  return wrong;
 }
-int main(int argc, char **) { return first(argc, 1) > 0 ? 0 : 1; }" SINTER_LIBMVEC_ATAN2)
+int main() { return __builtin_cpu_supports(\"avx2\") ? wrong_lanes() : 1; }" SINTER_LIBMVEC_ATAN2)
 unset(CMAKE_REQUIRED_LIBRARIES)
 if(SINTER_LIBMVEC_ATAN2)
   target_compile_definitions(sinter_post_core PRIVATE SINTER_LIBMVEC)

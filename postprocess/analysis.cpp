@@ -254,6 +254,18 @@ template <class Step> auto in_frame(const Frame &frame, const Step &step) {
   }
 }
 
+// find() (a neighbour search) in `frame`, a cutoff too large for it told by `which`, after its message.
+template <class Find>
+NeighbourLists searched(const Frame &frame, const std::string &which, const Find &find) {
+  return in_frame(frame, [&] {
+    try {
+      return find();
+    } catch (const CutoffTooLarge &e) {
+      throw InputError(e.what() + which);
+    }
+  });
+}
+
 double norm(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 #if defined(SINTER_LIBMVEC)
@@ -383,8 +395,12 @@ std::int64_t FileIds::operator[](std::size_t k) const {
 }
 
 bool FileIds::same(const std::vector<std::int64_t> &ids, unsigned threads) const {
-  return ids.size() == size_ && (consecutive() ? counts_up_from(ids.data(), size_, first_, threads)
-                                               : std::equal(ids.begin(), ids.end(), copy_.begin()));
+  if (ids.size() != size_)
+    return false;
+  // Consecutive: the ends first, which tell most other orders at once.
+  return consecutive() ? size_ == 0 || (ids.front() == first_ && ids.back() == (*this)[size_ - 1] &&
+                                        counts_up_from(ids.data(), size_, first_, threads))
+                       : std::equal(ids.begin(), ids.end(), copy_.begin());
 }
 
 std::uint32_t IdIndex::find(std::int64_t id) const {
@@ -473,14 +489,10 @@ Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options
   // The reference is in the order of the search's cells: in a free compact they serve again. Too many
   // pairs or too narrow a box name the option that sets the cutoff.
   const auto reference_pairs = [&](const auto &find) {
-    return in_frame(first, [&] {
-      try {
-        return find();
-      } catch (const CutoffTooLarge &e) {
-        throw InputError(std::string(e.what()) + ": --cutoff " + format_number(options.cutoff_factor) +
-                         " mean radii (" + format_number(cutoff_) + ") is too large");
-      }
-    });
+    return searched(first,
+                    ": --cutoff " + format_number(options.cutoff_factor) + " mean radii (" +
+                        format_number(cutoff_) + ") is too large",
+                    find);
   };
   if (cells && box == nullptr) {
     neighbours_ = reference_pairs(
@@ -663,15 +675,11 @@ const NeighbourLists &Analysis::candidates(const Frame &frame, const Points &poi
     return c.lists;
   // Periodic boxes search every frame, for the contact range itself.
   c.reach = box != nullptr ? contact_range : contact_range + kSkin * mean_radius_;
-  c.lists = in_frame(frame, [&] {
-    try {
-      return find_neighbours(points, box, c.reach, options_.threads);
-    } catch (const CutoffTooLarge &e) {
-      throw InputError(
-          std::string(e.what()) + " (the search for contacts: twice the largest radius of this frame" +
-          (box != nullptr ? "" : " and a skin of " + format_number(kSkin) + " mean radii") + ")");
-    }
-  });
+  c.lists =
+      searched(frame,
+               " (the search for contacts: twice the largest radius of this frame" +
+                   (box != nullptr ? "" : " and a skin of " + format_number(kSkin) + " mean radii") + ")",
+               [&] { return find_neighbours(points, box, c.reach, options_.threads); });
   ++neighbour_searches_;
   c.members = gathered_;
   c.x.assign(points.x, points.x + points.n);

@@ -261,7 +261,7 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
     std::string_view fields = line;
     const int count = triclinic ? 3 : 2;
     for (int k = 0; k < count; ++k)
-      if (!parse_double(next_token(fields), row[k]) || !(std::fabs(row[k]) <= kLargestLength))
+      if (!parse_double(next_token(fields), row[k]) || !length_in_range(row[k]))
         lines.fail(std::string(triclinic ? "expected 'lo hi tilt' numbers" : "expected 'lo hi' numbers") +
                        " (each " + kLengthRange + ")",
                    line);
@@ -510,8 +510,7 @@ private:
     } else {
       p = scan_double(token, limit, f.real[row]);
       const double v = f.real[row];
-      if (p != nullptr && !(kKind == Field::Positive ? v >= kSmallestRadius && v <= kLargestLength
-                                                     : std::fabs(v) <= kLargestLength))
+      if (p != nullptr && !(kKind == Field::Positive ? size_in_range(v) : length_in_range(v)))
         return nullptr;
     }
     return p != nullptr && at_field_end(p) ? p : nullptr;
@@ -552,7 +551,7 @@ private:
     case Field::Int:
       return "an integer from -2147483648 to 2147483647";
     case Field::Positive:
-      return kRadiusRange;
+      return kSizeRange;
     case Field::Skip:
     case Field::Real:
       break;
@@ -781,12 +780,11 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
       along_edges(shift, moved);
       for (int d = 0; d < 3; ++d) {
         *position[d] = layout.scaled ? b.lo[d] + moved[d] : *position[d] + moved[d];
-        out_of_range |= !(std::fabs(*position[d]) <= kLargestLength);
+        out_of_range |= !length_in_range(*position[d]);
       }
     }
     for (std::size_t i = 0; i < n && out_of_range; ++i)
-      if (!(std::fabs(frame.x[i]) <= kLargestLength && std::fabs(frame.y[i]) <= kLargestLength &&
-            std::fabs(frame.z[i]) <= kLargestLength))
+      if (!position_in_range(frame.x[i], frame.y[i], frame.z[i]))
         lines.fail_at(frame.first_line + i,
                       std::string(layout.scaled ? "position from the scaled columns"
                                                 : "position unwrapped by the image flags") +

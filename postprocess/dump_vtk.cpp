@@ -201,17 +201,16 @@ void read_vtk_frame(const std::string &path, Frame &frame) {
     const auto bad = [&](const std::string &what) {
       throw InputError(path + ": point " + std::to_string(i) + ": " + what);
     };
-    if (!(std::fabs(r[0]) <= kLargestLength && std::fabs(r[1]) <= kLargestLength &&
-          std::fabs(r[2]) <= kLargestLength))
+    if (!position_in_range(r[0], r[1], r[2]))
       bad("position (" + value_text(r[0]) + ", " + value_text(r[1]) + ", " + value_text(r[2]) +
           ") is out of range (accepted: each coordinate " + kLengthRange + ")");
     if (!integer_id && !integral(id, 9e18))
       bad("id " + value_text(id) + " is not an integer of magnitude below 9e18");
     if (!integral(t, 2e9))
       bad("type " + value_text(t) + " is not an integer of magnitude below 2e9");
-    if (!(size >= kSmallestRadius && size <= kLargestLength))
+    if (!size_in_range(size))
       bad(std::string(radius ? "radius " : "diameter ") + value_text(size) +
-          " is out of range (accepted: " + kRadiusRange + ")");
+          " is out of range (accepted: " + kSizeRange + ")");
     frame.id[i] =
         integer_id ? static_cast<std::int64_t>(id_value.ToTypeInt64()) : static_cast<std::int64_t>(id);
     if (type)

@@ -32,13 +32,20 @@ struct Box {
   void minimum_image(double &dx, double &dy, double &dz) const;
 };
 
-// The lengths that are read: coordinates and box bounds of magnitude up to kLargestLength, radii from
-// kSmallestRadius. The analysis squares lengths, and the determinant of the gyration tensor goes as the
-// sixth power of the compact's size; beyond these it would overflow or underflow.
-inline constexpr double kLargestLength = 1e50, kSmallestRadius = 1e-50;
+// The lengths that are read: coordinates and box bounds of magnitude up to kLargestLength, radii and
+// diameters (the values in the files) from kSmallestSize. The analysis squares lengths, and the
+// determinant of the gyration tensor goes as the sixth power of the compact's size; beyond these it would
+// overflow or underflow.
+inline constexpr double kLargestLength = 1e50, kSmallestSize = 1e-50;
 // What they accept, for the error messages.
 inline constexpr const char *kLengthRange = "a number from -1e50 to 1e50";
-inline constexpr const char *kRadiusRange = "a number from 1e-50 to 1e50";
+inline constexpr const char *kSizeRange = "a number from 1e-50 to 1e50";
+// Whether a coordinate, all three of a position, a radius or diameter are accepted (false for NaN).
+inline bool length_in_range(double v) { return v >= -kLargestLength && v <= kLargestLength; }
+inline bool position_in_range(double x, double y, double z) {
+  return length_in_range(x) && length_in_range(y) && length_in_range(z);
+}
+inline bool size_in_range(double v) { return v >= kSmallestSize && v <= kLargestLength; }
 
 struct Frame {
   std::string source;         // file the frame came from

@@ -7,6 +7,7 @@
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkExecutive.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -103,7 +104,8 @@ void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields
 
   const std::string name = "sinter_" + std::to_string(step) + ".vtp";
   written_.emplace_back(time, name);
-  writing_ = std::async(std::launch::async, [data, path = directory_ + "/" + name] {
+  // The thread holds the only reference to the data, which this one no longer touches.
+  writing_ = std::async(std::launch::async, [data = std::move(data), path = directory_ + "/" + name] {
     vtkNew<vtkXMLPolyDataWriter> writer;
     // Its errors (and its executive's) come to this thread, not to VTK's output window (shared by all
     // threads). Write() returns 1 when it could not open the file: the errors tell.
@@ -116,11 +118,15 @@ void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields
     writer->SetCompressorTypeToLZ4();
     writer->EncodeAppendedDataOff(); // raw bytes, not base64: a third smaller, and much faster to write
     const bool written = writer->Write() == 1;
-    const std::string why = !errors->text.empty()
-                                ? errors->text
+    if (written && errors->text.empty() && pipeline_errors->text.empty())
+      return;
+    // A failure while writing (a full disk) reports no error of the writer's own, only its code.
+    const unsigned long code = writer->GetErrorCode();
+    const std::string why = !errors->text.empty() ? errors->text
+                            : code != vtkErrorCode::NoError
+                                ? std::string(vtkErrorCode::GetStringFromErrorCode(code))
                                 : pipeline_errors->text.substr(0, pipeline_errors->text.find('\n'));
-    if (!written || !why.empty())
-      throw InputError(path + ": cannot write" + (why.empty() ? "" : ": " + why));
+    throw InputError(path + ": cannot write" + (why.empty() ? "" : ": " + why));
   });
 }
 

@@ -126,10 +126,12 @@ cli_test(vtk_in_and_out "${data}/liggghts_periodic_0.vtp|${data}/liggghts_period
          -DFILE=${out}/vtk_io/sinter.pvd
          "-DFILE_REGEX=file=\"sinter_0.vtp\"/>\n[^\n]*file=\"sinter_1500.vtp\"/>\n  </Collection>")
 # A .vtp that cannot be written (written while the next frame is analysed) stops the run naming it and
-# VTK's reason; VTK's writer had returned success, so the run had ended with status 0.
-file(MAKE_DIRECTORY ${out}/blocked_vtk/sinter_10.vtp)
-cli_test(vtk_cannot_write "${corpus}/simple.dump|--vtk|${out}/blocked_vtk" -DFAIL=1 -DSTATUS=1
-         "-DSTDERR=^[^\n]*blocked_vtk/sinter_10.vtp: cannot write: Error opening output file [^\n]*; Error code \"Is a directory\"\n$")
+# VTK's reason, also when only its writes fail (a full disk, here /dev/full); VTK's writer had returned
+# success, so the run had ended with status 0.
+add_test(NAME postprocess.cli_vtk_cannot_write
+         COMMAND bash -c "rm -rf '${out}/blocked_vtk' && mkdir -p '${out}/blocked_vtk/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --vtk '${out}/blocked_vtk'; echo \"status $?\"; rm -rf '${out}/full_vtk' && mkdir '${out}/full_vtk' && ln -s /dev/full '${out}/full_vtk/sinter_0.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --vtk '${out}/full_vtk'; echo \"status $?\"")
+set_tests_properties(postprocess.cli_vtk_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+  "^[^\n]*blocked_vtk/sinter_10.vtp: cannot write: Error opening output file [^\n]*; Error code \"Is a directory\"\nstatus 1\n[^\n]*full_vtk/sinter_0.vtp: cannot write: No space left on device\nstatus 1\n$")
 
 # The progress line appears only on a terminal: `script` runs sinter-post on a pseudo-terminal.
 find_program(SCRIPT_COMMAND script)

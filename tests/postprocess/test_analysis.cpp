@@ -757,8 +757,9 @@ TEST(FileIds, KeepsOnlyTheFirstOfIdsThatCountUpByOne) {
   for (const std::int64_t first :
        {std::int64_t{1}, std::int64_t{-5}, INT64_MAX - static_cast<std::int64_t>(n - 1)})
     for (unsigned threads : {1u, 2u, 3u}) {
-      std::vector<std::int64_t> ids(n);
-      std::iota(ids.begin(), ids.end(), first);
+      std::vector<std::int64_t> ids(n); // first + k (std::iota would overflow one past INT64_MAX)
+      for (std::size_t k = 0; k < n; ++k)
+        ids[k] = first + static_cast<std::int64_t>(k);
       FileIds file_ids;
       file_ids.assign(ids, threads);
       EXPECT_TRUE(file_ids.consecutive()) << first << ", " << threads << " threads";
