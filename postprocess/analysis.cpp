@@ -959,54 +959,72 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
 
   if (fields != nullptr) {
     Stopwatch watch(times.fields);
-    fields->id.resize(n);
-    fields->type.resize(ref.type.empty() ? 0 : n);
-    for (std::size_t k = 0; k < n; ++k) {
-      fields->id[k] = file_ids_[order_[gathered_[k]]];
-      if (!ref.type.empty())
-        fields->type[k] = ref.type[gathered_[k]];
-    }
-    fields->x.assign(points.x, points.x + n);
-    fields->y.assign(points.y, points.y + n);
-    fields->z.assign(points.z, points.z + n);
-    fields->radius.assign(radius_, radius_ + n);
-    in_first_frame_order(*fields);
+    in_first_frame_order(points, *fields);
   }
   return m;
 }
 
-void Analysis::in_first_frame_order(ParticleFields &fields) {
-  if (identity_order_)
-    return;
-  // The gathered index of each analysed particle, in the first frame's order.
-  std::vector<std::uint32_t> at(reference_.size(), kAbsent), gathered_index;
+const UninitialisedVector<std::uint32_t> &Analysis::gathered_in_first_order() {
+  if (reference_order_ && first_order_of_reference_)
+    return first_order_;
+  const std::size_t nref = reference_.size();
+  first_order_of_reference_ = reference_order_;
+  if (reference_order_) { // every particle, gathered index = reference index: the inverse of order_
+    first_order_.resize(nref);
+    for_each_range(nref, useful_threads(nref, options_.threads),
+                   [&](unsigned, std::size_t begin, std::size_t end) {
+                     for (std::size_t r = begin; r < end; ++r)
+                       first_order_[order_[r]] = static_cast<std::uint32_t>(r);
+                   });
+    return first_order_;
+  }
+  std::vector<std::uint32_t> at(nref, kAbsent);
   for (std::size_t k = 0; k < gathered_.size(); ++k)
     at[order_[gathered_[k]]] = static_cast<std::uint32_t>(k);
+  first_order_.clear();
   for (const std::uint32_t k : at)
     if (k != kAbsent)
-      gathered_index.push_back(k);
-  // Each field gathered into the scratch vector, which then takes the field's old storage: after the
-  // first frame no field needs fresh memory.
+      first_order_.push_back(k);
+  return first_order_;
+}
+
+void Analysis::in_first_frame_order(const Points &points, ParticleFields &fields) {
+  const std::size_t n = gathered_.size();
+  const std::uint32_t *const gathered_index = identity_order_ ? nullptr : gathered_in_first_order().data();
+  const unsigned threads = useful_threads(n, options_.threads);
+  // values[components m + c] = value(k, c) of the gathered particle k of the m-th in the first frame's order.
+  const auto fill = [&](auto &values, auto components, const auto &value) {
+    values.resize(components * n);
+    for_each_range(n, threads, [&](unsigned, std::size_t begin, std::size_t end) {
+      for (std::size_t m = begin; m < end; ++m)
+        for (std::size_t c = 0; c < components; ++c)
+          values[components * m + c] = value(gathered_index != nullptr ? gathered_index[m] : m, c);
+    });
+  };
+  const std::integral_constant<std::size_t, 1> scalar;
+  fill(fields.id, scalar, [&](std::size_t k, std::size_t) { return file_ids_[order_[gathered_[k]]]; });
+  if (reference_.type.empty())
+    fields.type.clear();
+  else
+    fill(fields.type, scalar, [&](std::size_t k, std::size_t) { return reference_.type[gathered_[k]]; });
+  fill(fields.x, scalar, [&](std::size_t k, std::size_t) { return points.x[k]; });
+  fill(fields.y, scalar, [&](std::size_t k, std::size_t) { return points.y[k]; });
+  fill(fields.z, scalar, [&](std::size_t k, std::size_t) { return points.z[k]; });
+  fill(fields.radius, scalar, [&](std::size_t k, std::size_t) { return radius_[k]; });
+  if (gathered_index == nullptr)
+    return;
+  // The computed fields: each gathered into the scratch vector, which then takes the field's old storage
+  // (after the first frame no field needs fresh memory).
   const auto reorder = [&](auto &values, auto &scratch, auto components) {
     if (values.empty())
       return;
-    scratch.resize(values.size());
-    for_each_range(gathered_index.size(), useful_threads(gathered_index.size(), options_.threads),
-                   [&](unsigned, std::size_t begin, std::size_t end) {
-                     for (std::size_t m = begin; m < end; ++m)
-                       for (std::size_t c = 0; c < components; ++c)
-                         scratch[components * m + c] = values[components * gathered_index[m] + c];
-                   });
+    fill(scratch, components, [&](std::size_t k, std::size_t c) { return values[components * k + c]; });
     values.swap(scratch);
   };
   FieldScratch &s = field_scratch_;
-  const std::integral_constant<std::size_t, 1> scalar;
-  reorder(fields.id, s.id, scalar);
-  reorder(fields.type, s.integer, scalar);
   reorder(fields.coordination, s.integer, scalar);
-  for (std::vector<double> *values :
-       {&fields.x, &fields.y, &fields.z, &fields.radius, &fields.theta_deg, &fields.distance_change})
-    reorder(*values, s.real, scalar);
+  reorder(fields.theta_deg, s.real, scalar);
+  reorder(fields.distance_change, s.real, scalar);
   reorder(fields.displacement, s.vector, std::integral_constant<std::size_t, 3>{});
 }
 

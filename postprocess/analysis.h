@@ -136,8 +136,12 @@ private:
   // The contact candidates of this frame: the kept ones, or those of a new search.
   const NeighbourLists &candidates(const Frame &frame, const Points &points, const Box *box,
                                    const Gyration &now, double contact_range);
-  // Puts per-particle fields, computed in the gathered order, into that of the first frame.
-  void in_first_frame_order(ParticleFields &fields);
+  // The gathered index of each analysed particle, in the first frame's order (made once for the frames
+  // in the reference order); unless identity_order_, where the gathered order is that one.
+  const UninitialisedVector<std::uint32_t> &gathered_in_first_order();
+  // Writes the per-particle fields in the first frame's order: the read ones (ids, types, positions,
+  // radii) from the gathered particles, the computed ones (`fields`' own, in the gathered order) moved.
+  void in_first_frame_order(const Points &points, ParticleFields &fields);
   // `now`: the gyration of the points (read for VolumeMethod::Gyration).
   double volume(const Frame &frame, const Points &points, const Gyration &now) const;
 
@@ -179,12 +183,13 @@ private:
   // Storage for the per-particle fields, kept from frame to frame: in_first_frame_order swaps it with the
   // fields' own; the contact counts of each thread but the first.
   struct FieldScratch {
-    std::vector<std::int64_t> id;
     std::vector<int> integer;
     std::vector<double> real, vector;
     std::vector<std::vector<int>> contacts;
   };
   FieldScratch field_scratch_;
+  UninitialisedVector<std::uint32_t> first_order_; // gathered_in_first_order()
+  bool first_order_of_reference_ = false;          // first_order_ is that of the reference order
 
   ContactCandidates candidates_;
   std::size_t neighbour_searches_ = 0;
