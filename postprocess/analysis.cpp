@@ -139,17 +139,14 @@ const Box *periodic_box(const std::optional<Box> &box) {
 }
 const Box *periodic_box(const Frame &frame) { return periodic_box(frame.box); }
 
-std::string where(const Frame &frame) { return frame.source + ": step " + std::to_string(frame.step); }
-
 // The line of row `row` of a text dump's frame; empty for frames without lines (VTK files).
 std::string line_of(const Frame &frame, std::size_t row) {
   return frame.first_line > 0 ? std::to_string(frame.first_line + row) : "";
 }
 
-// where(frame), with the line of row `row` after the file name when the frame has lines.
+// step_at(frame), with the line of row `row` after the file name when the frame has lines.
 std::string where(const Frame &frame, std::size_t row) {
-  const std::string line = line_of(frame, row);
-  return line.empty() ? where(frame) : frame.source + ":" + line + ": step " + std::to_string(frame.step);
+  return step_at(frame, frame.first_line > 0 ? frame.first_line + row : 0);
 }
 
 // The error of an id at rows `earlier` and `row` of a frame, naming both lines when it has them.
@@ -250,7 +247,7 @@ template <class Step> auto in_frame(const Frame &frame, const Step &step) {
   try {
     return step();
   } catch (const InputError &e) {
-    throw InputError(where(frame) + ": " + e.what());
+    throw InputError(step_at(frame) + ": " + e.what());
   }
 }
 
@@ -416,9 +413,9 @@ std::uint32_t IdIndex::find(std::int64_t id) const {
 Analysis::Analysis(const Frame &first, const AnalysisOptions &options) : options_(options) {
   const std::size_t n = first.size();
   if (n == 0)
-    throw InputError(where(first) + ": the first frame has no particles");
+    throw InputError(step_at(first) + ": the first frame has no particles");
   if (options.remove_rotation && periodic_box(first) != nullptr)
-    throw InputError(where(first) + ": --remove-rotation needs a free compact, but the box is periodic");
+    throw InputError(step_at(first) + ": --remove-rotation needs a free compact, but the box is periodic");
   mean_radius_ = std::accumulate(first.radius.begin(), first.radius.end(), 0.0) / static_cast<double>(n);
   cutoff_ = options.cutoff_factor * mean_radius_;
   distance_scale_ = options.raw_variance ? 1 : 1 / mean_radius_;
@@ -526,7 +523,7 @@ double Analysis::volume(const Frame &frame, const Points &points, const Gyration
     return hull_volume(points);
   case VolumeMethod::Box:
     if (!frame.box)
-      throw InputError(where(frame) + ": --volume box needs the box bounds, which this frame lacks");
+      throw InputError(step_at(frame) + ": --volume box needs the box bounds, which this frame lacks");
     return frame.box->volume();
   }
   return kNaN;
@@ -610,7 +607,7 @@ void Analysis::gather(const Frame &frame) {
     std::vector<std::int64_t> ids;
     for (const std::uint32_t k : missing)
       ids.push_back(file_ids_[k]);
-    throw InputError(where(frame) + ": " + std::to_string(missing.size()) +
+    throw InputError(step_at(frame) + ": " + std::to_string(missing.size()) +
                      " ids of the first frame are missing: " + list_ids(ids) + " (--intersect drops them)");
   }
   if (!unknown.empty())

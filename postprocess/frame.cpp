@@ -4,6 +4,10 @@
 
 namespace sinter {
 
+std::string step_at(const Frame &frame, std::size_t line) {
+  return frame.source + (line > 0 ? ":" + std::to_string(line) : "") + ": step " + std::to_string(frame.step);
+}
+
 double Box::width(int d) const {
   const double lx = length(0), ly = length(1), lz = length(2);
   // width = V / |area of the face spanned by the two other edge vectors|

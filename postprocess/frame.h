@@ -66,4 +66,7 @@ struct Frame {
   void resize(std::size_t n);
 };
 
+// Where a frame is, for messages: "FILE: step N", and "FILE:LINE: step N" for a line > 0.
+std::string step_at(const Frame &frame, std::size_t line = 0);
+
 } // namespace sinter

@@ -329,8 +329,8 @@ int run(int argc, char **argv) {
     const double time = dt ? sinter::round_to_significant(static_cast<double>(m.step) * *dt, 15)
                            : std::numeric_limits<double>::quiet_NaN();
     if (dt && !std::isfinite(time))
-      throw sinter::InputError(frame.source + ": step " + std::to_string(m.step) + ": time = step * --dt " +
-                               dt_text + " is beyond the largest number (1.8e308): choose a smaller --dt");
+      throw sinter::InputError(sinter::step_at(frame) + ": time = step * --dt " + dt_text +
+                               " is beyond the largest number (1.8e308): choose a smaller --dt");
     if (csv) {
       const auto start = Clock::now();
       *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','

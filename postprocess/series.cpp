@@ -64,24 +64,14 @@ void FrameSeries::read_types(bool read) {
     text_->read_types(read);
 }
 
-namespace {
-
-// "FILE:LINE: step N" (no line for a VTK file).
-std::string step_of(const Frame &frame) {
-  return frame.source + (frame.step_line > 0 ? ":" + std::to_string(frame.step_line) : "") + ": step " +
-         std::to_string(frame.step);
-}
-
-} // namespace
-
 bool FrameSeries::in_order(const Frame &frame) {
   if (last_step_ && frame.step < *last_step_)
-    throw InputError(step_of(frame) + " comes after step " + std::to_string(*last_step_) +
+    throw InputError(step_at(frame, frame.step_line) + " comes after step " + std::to_string(*last_step_) +
                      "; give the dumps in step order");
   // A frame with particles after an empty one of the same step (dumped before the insertion) is kept.
   if (last_step_ && frame.step == *last_step_ && !last_empty_) {
     if (repeated_steps_++ == 0)
-      first_repeated_ = step_of(frame);
+      first_repeated_ = step_at(frame, frame.step_line);
     return false;
   }
   last_step_ = frame.step;
