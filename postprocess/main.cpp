@@ -320,38 +320,46 @@ int run(int argc, char **argv) {
   Progress progress;
   std::size_t frames = 0;
   bool more = true;
-  while (more) {
-    sinter::ParticleFields *const frame_fields = vtk ? &fields : nullptr;
-    const sinter::FrameMetrics m = frames == 0 ? analysis.analyse_first(frame, frame_fields, t.steps)
-                                               : analysis.analyse(frame, frame_fields, t.steps);
-    ++frames;
-    // To 15 digits: the product's last-bit error would show in the shortest text of the double.
-    const double time = dt ? sinter::round_to_significant(static_cast<double>(m.step) * *dt, 15)
-                           : std::numeric_limits<double>::quiet_NaN();
-    if (dt && !std::isfinite(time))
-      throw sinter::InputError(sinter::step_at(frame) + ": time = step * --dt " + dt_text +
-                               " is beyond the largest number (1.8e308): choose a smaller --dt");
-    if (csv) {
+  try {
+    while (more) {
+      sinter::ParticleFields *const frame_fields = vtk ? &fields : nullptr;
+      const sinter::FrameMetrics m = frames == 0 ? analysis.analyse_first(frame, frame_fields, t.steps)
+                                                 : analysis.analyse(frame, frame_fields, t.steps);
+      ++frames;
+      // To 15 digits: the product's last-bit error would show in the shortest text of the double.
+      const double time = dt ? sinter::round_to_significant(static_cast<double>(m.step) * *dt, 15)
+                             : std::numeric_limits<double>::quiet_NaN();
+      if (dt && !std::isfinite(time))
+        throw sinter::InputError(sinter::step_at(frame) + ": time = step * --dt " + dt_text +
+                                 " is beyond the largest number (1.8e308): choose a smaller --dt");
+      if (csv) {
+        const auto start = Clock::now();
+        *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
+             << sinter::format_number(m.densification) << ',' << sinter::format_number(m.variance) << ','
+             << sinter::format_number(m.theta_mean_deg) << ',' << sinter::format_number(m.coordination_mean)
+             << '\n';
+        t.csv += seconds_since(start);
+      }
+      if (vtk) {
+        const auto start = Clock::now();
+        vtk->write(m.step, dt ? time : static_cast<double>(m.step), fields);
+        if (vtk_inputs) // VTK is not used on two threads at once
+          vtk->wait();
+        t.vtk += seconds_since(start);
+      }
+      progress.update(frames, frame);
+      if (frames == 1)
+        first_frame = t;
       const auto start = Clock::now();
-      *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
-           << sinter::format_number(m.densification) << ',' << sinter::format_number(m.variance) << ','
-           << sinter::format_number(m.theta_mean_deg) << ',' << sinter::format_number(m.coordination_mean)
-           << '\n';
-      t.csv += seconds_since(start);
+      more = series.next(frame);
+      t.read += seconds_since(start);
     }
-    if (vtk) {
-      const auto start = Clock::now();
-      vtk->write(m.step, dt ? time : static_cast<double>(m.step), fields);
-      if (vtk_inputs) // VTK is not used on two threads at once
-        vtk->wait();
-      t.vtk += seconds_since(start);
-    }
-    progress.update(frames, frame);
-    if (frames == 1)
-      first_frame = t;
-    const auto start = Clock::now();
-    more = series.next(frame);
-    t.read += seconds_since(start);
+  } catch (...) {
+    // An error of a frame waits for the .vtp of the frame before: if that could not be written, its error
+    // comes first, as the frames do.
+    if (vtk)
+      vtk->wait();
+    throw;
   }
   progress.clear();
   if (series.repeated_steps() > 0)

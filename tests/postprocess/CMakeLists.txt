@@ -133,6 +133,13 @@ add_test(NAME postprocess.cli_vtk_cannot_write
 set_tests_properties(postprocess.cli_vtk_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
   "^[^\n]*blocked_vtk/sinter_10.vtp: cannot write: Error opening output file [^\n]*; Error code \"Is a directory\"\nstatus 1\n[^\n]*full_vtk/sinter_0.vtp: cannot write: No space left on device\nstatus 1\n$")
 
+# The .vtp of frame 20 cannot be written, and the next file's frame has a duplicate id: the write error
+# comes first, as its frame does (the file was being written while the next frame was read).
+add_test(NAME postprocess.cli_vtk_write_error_first
+         COMMAND bash -c "rm -rf '${out}/blocked_first' && mkdir -p '${out}/blocked_first/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/blocked_first'; echo \"status $?\"")
+set_tests_properties(postprocess.cli_vtk_write_error_first PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+  "^[^\n]*blocked_first/sinter_10.vtp: cannot write: Error opening output file [^\n]*\nstatus 1\n$")
+
 # The progress line appears only on a terminal: `script` runs sinter-post on a pseudo-terminal.
 find_program(SCRIPT_COMMAND script)
 if(SCRIPT_COMMAND)
