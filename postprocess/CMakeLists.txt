@@ -4,6 +4,7 @@ find_package(Qhull REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nanoflann REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
@@ -34,7 +35,7 @@ set_source_files_properties(dump_text.cpp PROPERTIES COMPILE_OPTIONS "-falign-fu
 # case in the loops over the pairs, and around that call their sums live in memory, not in registers.
 set_source_files_properties(analysis.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_link_libraries(sinter_post_core PRIVATE ${VTK_LIBRARIES} Qhull::qhull_r ZLIB::ZLIB PkgConfig::LIBDEFLATE
-                                               nanoflann::nanoflann Threads::Threads)
+                                               nanoflann::nanoflann Eigen3::Eigen Threads::Threads)
 # glibc's vector math library (libmvec, part of libc6-dev on x86-64) for the angles theta, 4 at a time:
 # its AVX2 atan2 came with glibc 2.35. The check runs a call of it on this machine against std::atan2, in
 # 4 different lanes: clang 14 at -O0 or with -fsanitize=undefined passes the vectors in memory, where

@@ -5,6 +5,8 @@
 #include "parallel.h"
 #include "volume.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -167,8 +169,8 @@ std::string list_ids(const std::vector<std::int64_t> &ids) {
 }
 
 // The rigid motion that best maps the reference positions onto the current ones: x ~ c + R (x0 - c0), with c,
-// c0 the centroids of the analysed particles and R the rotation factor of the polar decomposition of
-// H = sum (x - c)(x0 - c0)^T (a uniform shrink leaves it the identity). undo() maps a current position back.
+// c0 the centroids of the analysed particles and R the proper rotation (det R = +1) that minimises
+// sum |x - c - R (x0 - c0)|^2 (a uniform shrink leaves it the identity). undo() maps a current position back.
 class RigidMotion {
 public:
   RigidMotion(const Points &points, const Points &ref, const UninitialisedVector<std::uint32_t> &gathered) {
@@ -181,16 +183,17 @@ public:
         centre0_[a] += x0[a] / static_cast<double>(n);
       }
     }
-    double h[3][3] = {};
+    // s[a][b] = sum (x0 - c0)_a (x - c)_b
+    double s[3][3] = {};
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t r = gathered[k];
       const double x[3] = {points.x[k] - centre_[0], points.y[k] - centre_[1], points.z[k] - centre_[2]};
       const double x0[3] = {ref.x[r] - centre0_[0], ref.y[r] - centre0_[1], ref.z[r] - centre0_[2]};
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
-          h[a][b] += x[a] * x0[b];
+          s[a][b] += x0[a] * x[b];
     }
-    polar_rotation(h);
+    best_rotation(s);
   }
 
   // out = c0 + R^T (x - c); out may be x.
@@ -201,40 +204,31 @@ public:
   }
 
 private:
-  // rotation_ = the orthogonal factor of h, by Higham's iteration R <- (R + R^-T) / 2 from R = h / |h|
-  // (quadratic convergence); the identity when h is singular or a reflection (coplanar or degenerate sets).
-  void polar_rotation(double (&h)[3][3]) {
-    double r[3][3];
+  // rotation_ = the proper rotation maximising tr(R s), by Horn's quaternion method (J. Opt. Soc. Am. A 4,
+  // 629, 1987): the unit eigenvector of the largest eigenvalue of a symmetric 4x4 matrix made of s. Also
+  // for a flat or straight compact (a rotation about its line moves none of its particles) and a mirror
+  // image (whose best proper rotation is not the reflection); the identity when s = 0.
+  void best_rotation(const double (&s)[3][3]) {
     double scale = 0;
-    for (const auto &row : h)
+    for (const auto &row : s)
       for (double v : row)
         scale = std::max(scale, std::fabs(v));
     if (!(scale > 0))
       return;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        r[a][b] = h[a][b] / scale;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      // cofactor matrix / det = R^-T
-      const double c[3][3] = {{r[1][1] * r[2][2] - r[1][2] * r[2][1], r[1][2] * r[2][0] - r[1][0] * r[2][2],
-                               r[1][0] * r[2][1] - r[1][1] * r[2][0]},
-                              {r[0][2] * r[2][1] - r[0][1] * r[2][2], r[0][0] * r[2][2] - r[0][2] * r[2][0],
-                               r[0][1] * r[2][0] - r[0][0] * r[2][1]},
-                              {r[0][1] * r[1][2] - r[0][2] * r[1][1], r[0][2] * r[1][0] - r[0][0] * r[1][2],
-                               r[0][0] * r[1][1] - r[0][1] * r[1][0]}};
-      const double det = r[0][0] * c[0][0] + r[0][1] * c[0][1] + r[0][2] * c[0][2];
-      if (!(det > 1e-300))
-        return;
-      double change = 0;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          const double next = 0.5 * (r[a][b] + c[a][b] / det);
-          change = std::max(change, std::fabs(next - r[a][b]));
-          r[a][b] = next;
-        }
-      if (change < 1e-15)
-        break;
-    }
+    const auto e = [&](int a, int b) { return s[a][b] / scale; };
+    Eigen::Matrix4d horn;
+    horn << e(0, 0) + e(1, 1) + e(2, 2), e(1, 2) - e(2, 1), e(2, 0) - e(0, 2), e(0, 1) - e(1, 0), //
+        e(1, 2) - e(2, 1), e(0, 0) - e(1, 1) - e(2, 2), e(0, 1) + e(1, 0), e(2, 0) + e(0, 2),     //
+        e(2, 0) - e(0, 2), e(0, 1) + e(1, 0), -e(0, 0) + e(1, 1) - e(2, 2), e(1, 2) + e(2, 1),    //
+        e(0, 1) - e(1, 0), e(2, 0) + e(0, 2), e(1, 2) + e(2, 1), -e(0, 0) - e(1, 1) + e(2, 2);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(horn);
+    if (solver.info() != Eigen::Success)
+      return;
+    const Eigen::Vector4d q = solver.eigenvectors().col(3); // eigenvalues in increasing order
+    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    const double r[3][3] = {{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                            {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+                            {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
     std::copy(&r[0][0], &r[0][0] + 9, &rotation_[0][0]);
   }
 

@@ -103,19 +103,11 @@ TEST_P(AffineShrink, GivesZeroAngleScaledVarianceAndKnownDensification) {
   EXPECT_GT(m1.coordination_mean, m0.coordination_mean);
 }
 
-// A compact that shrinks by s and turns rigidly by 20 degrees about a tilted axis through a shifted centre:
-// theta measures the turn (large), --remove-rotation removes it and gives the shrink's theta = 0; the
-// variance and densification do not depend on the option. A periodic box refuses the option.
-TEST(RemoveRotation, RigidTurnOfAShrinkingCompactGivesZeroAngle) {
-  const double s = 0.95, angle = 20 * 3.14159265358979323846 / 180;
-  Frame first = lattice_frame(343, 1.9, 1, 11);
-  const auto c = centroid(first);
-  Frame later = shrunk(first, s, c.data(), 1000);
-  const double axis[3] = {1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
-  const double shift[3] = {0.3, -0.2, 0.1};
-  for (std::size_t i = 0; i < later.size(); ++i) {
-    const double p[3] = {later.x[i] - c[0], later.y[i] - c[1], later.z[i] - c[2]};
-    // Rodrigues: p cos + (a x p) sin + a (a.p)(1 - cos)
+// The frame turned rigidly by `angle` about the axis through c + shift along the unit vector `axis`, and
+// shifted (Rodrigues: p cos + (a x p) sin + a (a.p)(1 - cos), p = r - c).
+Frame turned(Frame f, const double c[3], const double axis[3], double angle, const double shift[3]) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double p[3] = {f.x[i] - c[0], f.y[i] - c[1], f.z[i] - c[2]};
     const double ap = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
     const double axp[3] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
                            axis[0] * p[1] - axis[1] * p[0]};
@@ -123,10 +115,25 @@ TEST(RemoveRotation, RigidTurnOfAShrinkingCompactGivesZeroAngle) {
     for (int d = 0; d < 3; ++d)
       q[d] = p[d] * std::cos(angle) + axp[d] * std::sin(angle) + axis[d] * ap * (1 - std::cos(angle)) + c[d] +
              shift[d];
-    later.x[i] = q[0];
-    later.y[i] = q[1];
-    later.z[i] = q[2];
+    f.x[i] = q[0];
+    f.y[i] = q[1];
+    f.z[i] = q[2];
   }
+  return f;
+}
+
+constexpr double kTwentyDegrees = 20 * 3.14159265358979323846 / 180;
+const double kTiltedAxis[3] = {1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+const double kShift[3] = {0.3, -0.2, 0.1};
+
+// A compact that shrinks by s and turns rigidly by 20 degrees about a tilted axis through a shifted centre:
+// theta measures the turn (large), --remove-rotation removes it and gives the shrink's theta = 0; the
+// variance and densification do not depend on the option. A periodic box refuses the option.
+TEST(RemoveRotation, RigidTurnOfAShrinkingCompactGivesZeroAngle) {
+  const double s = 0.95;
+  Frame first = lattice_frame(343, 1.9, 1, 11);
+  const auto c = centroid(first);
+  const Frame later = turned(shrunk(first, s, c.data(), 1000), c.data(), kTiltedAxis, kTwentyDegrees, kShift);
   AnalysisOptions plain, derotated;
   derotated.remove_rotation = true;
   Analysis a(first, plain), b(first, derotated);
@@ -144,6 +151,44 @@ TEST(RemoveRotation, RigidTurnOfAShrinkingCompactGivesZeroAngle) {
   EXPECT_NEAR(analyse(p, still_shrinking).theta_mean_deg, analyse(q, still_shrinking).theta_mean_deg, 1e-6);
   first.box->periodic = {true, true, true};
   EXPECT_THROW(Analysis(first, derotated), InputError);
+}
+
+// The turn is found also when the centres lie in a plane (a monolayer, of 49 particles), on a line (a
+// chain of 7) or are two: their sums are singular, where the polar factor used before gave the identity
+// and theta stayed that of the turn (77 degrees for a flat compact).
+TEST(RemoveRotation, FlatStraightAndTwoParticleCompactsTurnedGiveZeroAngle) {
+  const Frame layer = lattice_frame(343, 1.9, 1, 11);
+  Frame flat, straight, pair;
+  for (Frame *f : {&flat, &straight, &pair})
+    f->step = 0;
+  for (std::size_t i = 0; i < layer.size(); ++i) {
+    const bool in_plane = std::fabs(layer.z[i] - layer.z[0]) < 0.5,
+               on_line = in_plane && std::fabs(layer.y[i] - layer.y[0]) < 0.5;
+    for (auto [f, take] :
+         {std::pair{&flat, in_plane}, {&straight, on_line}, {&pair, on_line && pair.size() < 2}})
+      if (take) {
+        f->id.push_back(layer.id[i]);
+        f->x.push_back(layer.x[i]);
+        f->y.push_back(f == &flat ? layer.y[i] : layer.y[0]);
+        f->z.push_back(layer.z[0]);
+        f->radius.push_back(layer.radius[i]);
+      }
+  }
+  ASSERT_EQ(flat.size(), 49u);
+  ASSERT_EQ(straight.size(), 7u);
+  ASSERT_EQ(pair.size(), 2u);
+  AnalysisOptions plain, derotated;
+  derotated.remove_rotation = true;
+  for (const Frame *first : {&flat, &straight, &pair}) {
+    const auto c = centroid(*first);
+    const Frame later =
+        turned(shrunk(*first, 0.95, c.data(), 1000), c.data(), kTiltedAxis, kTwentyDegrees, kShift);
+    Analysis a(*first, plain), b(*first, derotated);
+    analyse(a, *first);
+    analyse(b, *first);
+    EXPECT_GT(analyse(a, later).theta_mean_deg, 30) << first->size() << " particles";
+    EXPECT_NEAR(analyse(b, later).theta_mean_deg, 0, 1e-6) << first->size() << " particles";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryVolume, AffineShrink,
