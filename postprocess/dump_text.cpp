@@ -702,14 +702,6 @@ void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &f
       reserve(std::min(n, std::max(i + rows, 2 * frame.size())));
     const AtomLineParser parser(lines, n, ncolumns, fields());
     const std::size_t first_number = lines.line_number() + 1;
-    if (text.back() != '\n') { // the last line of the input, without a terminator
-      const std::string line = std::string(text) + '\n';
-      std::size_t count = 0;
-      parser.parse(line.data(), line.data() + line.size(), 1, i, first_number, count);
-      lines.skip(text.size(), 1);
-      ++i;
-      continue;
-    }
     // Parts that take about equally long, estimated from the length of the first line; the last one
     // takes the rest of the text. Thread k > 0 first counts the lines of part k - 1, which takes about
     // kCountCost of the time of parsing them, so its part is smaller (measured with the AVX2 count, 10^6

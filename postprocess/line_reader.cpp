@@ -11,6 +11,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cstdint>
@@ -132,22 +133,27 @@ private:
 };
 
 // Maps the pages of [data, data + size) that are not mapped yet, without writing any byte of them
-// (MADV_POPULATE_WRITE, Linux 5.14; nothing happens on older kernels).
-void fault_in(char *data, std::size_t size) {
+// (MADV_POPULATE_WRITE, Linux 5.14; nothing happens on older kernels), 16 MB at a time until `stop`.
+void fault_in(char *data, std::size_t size, const std::atomic<bool> &stop) {
 #if defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t kStep = std::uintptr_t{1} << 24;
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
   const auto first = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
   const auto last = (reinterpret_cast<std::uintptr_t>(data) + size) / page * page;
-  if (first < last)
-    madvise(reinterpret_cast<void *>(first), last - first, MADV_POPULATE_WRITE);
+  for (std::uintptr_t from = first; from < last && !stop.load(std::memory_order_relaxed); from += kStep)
+    madvise(reinterpret_cast<void *>(from), std::min(kStep, last - from), MADV_POPULATE_WRITE);
 #else
   (void)data;
   (void)size;
+  (void)stop;
 #endif
 }
 
 // Largest text inflated whole; larger files are streamed through zlib.
 constexpr std::size_t kMaxInflated = std::size_t{1} << 31;
+// Deflate expands its input at most 1032 times (zlib's FAQ): a size field beyond that is damaged, and
+// the text is not allocated for it.
+constexpr std::size_t kMaxExpansion = 1032;
 
 // The text of the gzip file `path` (mapped: `compressed`), inflated at once by libdeflate (twice as fast
 // as zlib's stream on this machine), when it is one gzip member whose size field (its last 4 bytes, the
@@ -159,18 +165,21 @@ std::unique_ptr<ByteSource> inflate_whole(std::string_view compressed) {
     return nullptr;
   std::uint32_t size = 0;
   std::memcpy(&size, compressed.data() + compressed.size() - 4, 4); // little-endian
-  if (size == 0 || size > kMaxInflated)
+  if (size == 0 || size > kMaxInflated || size / kMaxExpansion > compressed.size())
     return nullptr;
   libdeflate_decompressor *inflater = libdeflate_alloc_decompressor();
   if (inflater == nullptr)
     return nullptr;
   UninitialisedVector<char> text = text_storage(size);
   // Another thread maps the text's fresh pages ahead of the inflater, which would otherwise stop at each
-  // (40 ms of the 0.14 s of a fresh 129 MB text); it never writes into them, so the two may meet.
-  std::thread fault([&] { fault_in(text.data(), text.size()); });
+  // (40 ms of the 0.14 s of a fresh 129 MB text); it never writes into them, so the two may meet. It
+  // stops with the inflater, which ends early when the size field is wrong.
+  std::atomic<bool> inflated{false};
+  std::thread fault([&] { fault_in(text.data(), text.size(), inflated); });
   std::size_t used = 0, written = 0;
   const libdeflate_result result = libdeflate_gzip_decompress_ex(
       inflater, compressed.data(), compressed.size(), text.data(), text.size(), &used, &written);
+  inflated = true;
   fault.join();
   libdeflate_free_decompressor(inflater);
   if (result != LIBDEFLATE_SUCCESS || used != compressed.size() || written != text.size())
@@ -278,18 +287,25 @@ bool LineReader::fill() {
 bool LineReader::next(std::string_view &line) {
   std::size_t scanned = begin_;
   const char *newline = nullptr;
-  while ((newline = static_cast<const char *>(std::memchr(data_ + scanned, '\n', end_ - scanned))) ==
-         nullptr) {
+  // (No search of nothing: data_ is null for an empty file, which memchr must not be given.)
+  while ((newline = scanned < end_
+                        ? static_cast<const char *>(std::memchr(data_ + scanned, '\n', end_ - scanned))
+                        : nullptr) == nullptr) {
     scanned = end_ - begin_; // relative to the tail that fill() moves to the front
     if (!fill()) {
-      if (begin_ == end_)
-        return false;
-      newline = data_ + end_; // last line without a terminator
-      break;
+      end_of_input();
+      return false;
     }
   }
   line = take_line(newline);
   return true;
+}
+
+void LineReader::end_of_input() {
+  const std::string_view tail(data_ + begin_, end_ - begin_);
+  if (tail.find_first_not_of(" \t\r") != std::string_view::npos)
+    fail_at(line_number_ + 1, "the file ends inside this line, which has no newline: cut short", tail);
+  begin_ = end_;
 }
 
 std::string_view LineReader::take_line(const char *end) {
@@ -305,9 +321,11 @@ std::string_view LineReader::take_line(const char *end) {
 
 std::string_view LineReader::buffered_lines() {
   const void *newline = nullptr;
-  while ((newline = ::memrchr(data_ + begin_, '\n', end_ - begin_)) == nullptr)
-    if (!fill())
-      return std::string_view(data_ + begin_, end_ - begin_);
+  while ((newline = begin_ < end_ ? ::memrchr(data_ + begin_, '\n', end_ - begin_) : nullptr) == nullptr)
+    if (!fill()) {
+      end_of_input();
+      return {};
+    }
   return std::string_view(
       data_ + begin_, static_cast<std::size_t>(static_cast<const char *>(newline) + 1 - (data_ + begin_)));
 }

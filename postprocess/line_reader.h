@@ -48,11 +48,12 @@ public:
   LineReader(std::unique_ptr<ByteSource> source, std::string name);
 
   // The next line without its line terminator; false at the end of the input. The view stays valid
-  // until the next call.
+  // until the next call. Every line ends in '\n' (LIGGGHTS ends each): text after the last one but
+  // blanks is a line cut short, an InputError.
   bool next(std::string_view &line);
   // The unread complete lines that the buffer holds (for a mapped file: all of them), with their '\n'
-  // terminators; reads on first when it holds none. At the end of the input the last line, which has
-  // no terminator; empty after it. The text stays valid until the next call of another member.
+  // terminators; reads on first when it holds none; empty at the end of the input (and InputError
+  // for a line cut short, as next()). The text stays valid until the next call of another member.
   std::string_view buffered_lines();
   // Marks the first `bytes` of buffered_lines(), `lines` whole lines, as read: the last of them is
   // line number line_number() then.
@@ -68,6 +69,8 @@ public:
 
 private:
   bool fill();
+  // At the end of the input: drops a tail of blanks, fails for anything else (a line cut short).
+  void end_of_input();
   std::string_view take_line(const char *end);
 
   std::unique_ptr<ByteSource> source_;

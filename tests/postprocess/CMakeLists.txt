@@ -63,6 +63,17 @@ cli_test(csv_columns "${data}/liggghts_periodic.dump|--csv|${out}/real.csv|--dt|
 # (simple.dump's centres are coplanar: no gyration volume, empty densification)
 cli_test(csv_to_stdout_without_dt "${corpus}/simple.dump" "-DSTDOUT=^step,time,[^\n]*\n0,,3,,[^\n]*\n10,,3,,")
 cli_test(help "--help" "-DSTDOUT=box +volume of the simulation box.*--volume METHOD +how V is measured")
+# A gzip file whose size field (its last 4 bytes) claims 2 GB of text for 3 lines: the size beyond what
+# deflate can expand its bytes to is not allocated (within 400 MB of address space the claim had ended
+# in "out of memory"); zlib's stream then finds the damage.
+add_test(NAME postprocess.cli_gzip_size_field_damaged
+         COMMAND bash -c "gzip -c '${corpus}/simple.dump' | head -c -4 > '${out}/size_field.dump.gz' && printf '\\360\\377\\377\\177' >> '${out}/size_field.dump.gz' && ulimit -v 400000 && $<TARGET_FILE:sinter-post> '${out}/size_field.dump.gz'; echo \"status $?\"")
+set_tests_properties(postprocess.cli_gzip_size_field_damaged PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+  "^[^\n]*size_field.dump.gz:1: corrupt compressed data \\(incorrect length check\\): the text is lost from this line on: ''\nstatus 1\n$")
+# A file cut inside its last line, which still reads as a complete one (radius 0.1 of 0.12): the missing
+# newline tells.
+cli_test(cut_last_line "${corpus}/cut_last_line.dump" -DFAIL=1
+         "-DSTDERR=^[^\n]*cut_last_line.dump:12: the file ends inside this line, which has no newline: cut short: '3 2 0 0.25 0 0.1'\n$")
 cli_test(truncated "${corpus}/truncated.dump" -DFAIL=1
          "-DSTDERR=^[^\n]*truncated.dump:11: unexpected end of file: ITEM: ATOMS announced 3 atoms, found 2: ''\n$")
 cli_test(bad_number "${corpus}/bad_number.dump" -DFAIL=1

@@ -143,8 +143,9 @@ TEST(ParseNumber, RandomDigitsAndExponentsAgreeWithStrtod) {
 }
 
 TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
-  // The atom parser scans numbers in place, followed by a blank, a newline, "\r\n" or the end of the input:
-  // the same values as strtod, for coordinates of magnitude up to 1e50; those beyond are refused.
+  // The atom parser scans numbers in place, followed by a blank, a newline or "\r\n": the same values as
+  // strtod, for coordinates of magnitude up to 1e50; those beyond are refused. The input ending inside the
+  // last line (no newline after it) is a file cut short, however complete that line looks.
   std::vector<const char *> numbers;
   for (const char *number : kEdgeNumbers)
     if (std::fabs(std::strtod(number, nullptr)) <= 1e50)
@@ -158,8 +159,13 @@ TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
     text +=
         std::to_string(id) + "\t" + number + " " + number + "  " + number + " 1" + (id % 2 ? "\n" : "\r\n");
   }
-  text.pop_back(); // the last line without its '\n'
   const Frame f = read_text(text).at(0);
+  const std::string last_line =
+      std::to_string(id) + "\t" + numbers.back() + " " + numbers.back() + "  " + numbers.back() + " 1";
+  ASSERT_EQ(id % 2, 1u);
+  EXPECT_EQ(error_of([&] { read_text(text.substr(0, text.size() - 1)); }),
+            "mem:" + std::to_string(id + 5) +
+                ": the file ends inside this line, which has no newline: cut short: '" + last_line + "'");
   for (std::size_t k = 0; k < numbers.size(); ++k) {
     const double expected = std::strtod(numbers[k], nullptr);
     EXPECT_EQ(f.x[k], expected) << numbers[k];
