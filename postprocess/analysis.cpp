@@ -141,6 +141,15 @@ const Box *periodic_box(const std::optional<Box> &box) {
 }
 const Box *periodic_box(const Frame &frame) { return periodic_box(frame.box); }
 
+// The periodic axes of a box ("x, z"), or "no axis" for none or no box.
+std::string periodic_axes(const std::optional<Box> &box) {
+  std::string axes;
+  for (int d = 0; d < 3; ++d)
+    if (box && box->periodic[d])
+      axes += std::string(axes.empty() ? "" : ", ") + "xyz"[d];
+  return axes.empty() ? "no axis" : axes;
+}
+
 // The line of row `row` of a text dump's frame; empty for frames without lines (VTK files).
 std::string line_of(const Frame &frame, std::size_t row) {
   return frame.first_line > 0 ? std::to_string(frame.first_line + row) : "";
@@ -714,6 +723,11 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
       current_ = reference_.points();
       radius_ = reference_.radius.data();
     } else {
+      // Wrapped positions are unwrapped, and distances taken, along the first frame's periodic axes.
+      if (periodic_axes(frame.box) != periodic_axes(reference_.box))
+        throw InputError(step_at(frame, frame.step_line) + ": the box is periodic along " +
+                         periodic_axes(frame.box) + ", in the first frame along " +
+                         periodic_axes(reference_.box) + ": the boundary flags must not change");
       gather(frame);
     }
   }

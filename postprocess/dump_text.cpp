@@ -809,7 +809,15 @@ bool TextDumpReader::next(Frame &frame) {
     if (trim(line).empty())
       continue;
     if (!is_item(line))
-      lines_.fail("expected 'ITEM: TIMESTEP' at the start of a frame", line);
+      lines_.fail(atoms_announced_ < 0
+                      ? "expected 'ITEM: TIMESTEP' at the start of a frame"
+                      : "expected 'ITEM: TIMESTEP' at the start of a frame, after the " +
+                            std::to_string(atoms_announced_) + " atom lines that the frame before announced",
+                  line);
+    // Lines ending in '\r' alone (old Mac text) are one line to the reader, which would skip it all as
+    // an unknown section.
+    if (line.find('\r') != std::string_view::npos)
+      lines_.fail("a carriage return inside the line: lines end in '\\n' or '\\r\\n'", line);
     const Section section = section_of(line);
     if (section.name == "TIMESTEP" && section.rest.empty())
       break;
@@ -828,6 +836,8 @@ bool TextDumpReader::next(Frame &frame) {
     const Section section = section_of(line);
     if (section.name == "TIMESTEP")
       lines_.fail("ITEM: TIMESTEP before the ITEM: ATOMS of the previous frame", line);
+    if ((section.name == "NUMBER OF ATOMS" && natoms >= 0) || (section.name == "BOX BOUNDS" && frame.box))
+      lines_.fail("a second ITEM: " + section.name + " in the frame", line);
     if (section.name == "NUMBER OF ATOMS" && section.rest.empty()) {
       natoms = read_integer_line(lines_, "NUMBER OF ATOMS");
     } else if (section.name == "BOX BOUNDS") {
@@ -839,6 +849,7 @@ bool TextDumpReader::next(Frame &frame) {
           make_layout(section.rest, lines_, line, frame.box ? &*frame.box : nullptr, read_types_);
       frame.first_line = lines_.line_number() + 1;
       read_atoms(lines_, layout, static_cast<std::size_t>(natoms), frame, threads_, image_);
+      atoms_announced_ = natoms;
       return true;
     } else {
       skip_section(lines_);

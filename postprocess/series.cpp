@@ -3,6 +3,7 @@
 #include "dump_vtk.h"
 
 #include <filesystem>
+#include <utility>
 
 namespace sinter {
 
@@ -41,8 +42,14 @@ bool FrameSeries::read(Frame &frame) {
       text_->read_types(read_types_);
       open_ahead(file_ + 1);
     }
-    if (text_->next(frame))
+    if (text_->next(frame)) {
+      frame_in_file_ = true;
       return true;
+    }
+    // An empty file in a series (a dump cut off before its first frame, a wrong name in a glob) would
+    // otherwise go unnoticed.
+    if (!std::exchange(frame_in_file_, false))
+      throw InputError(path + ": no frames");
     text_.reset();
     ++file_;
   }

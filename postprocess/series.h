@@ -21,7 +21,7 @@ public:
 
   // Reads the next frame; false after the last. A frame with the step of the one before it (the last
   // frame of a run and the first of the next, dumped by two dump commands) is skipped and counted.
-  // Throws InputError when the steps go backwards.
+  // Throws InputError when the steps go backwards, and "FILE: no frames" for a text file without any.
   bool next(Frame &frame);
   // The frames skipped so far for repeating the step before them, and the first of them ("FILE:LINE:
   // step S", no line for a VTK file; empty when none).
@@ -47,7 +47,8 @@ private:
   std::optional<std::int64_t> last_step_;
   unsigned threads_;
   bool read_types_ = true;
-  bool last_empty_ = false; // the last frame kept had no particles
+  bool last_empty_ = false;    // the last frame kept had no particles
+  bool frame_in_file_ = false; // the open text file has given a frame
   std::size_t repeated_steps_ = 0;
   std::string first_repeated_;
 };

@@ -70,6 +70,18 @@ add_test(NAME postprocess.cli_gzip_size_field_damaged
          COMMAND bash -c "gzip -c '${corpus}/simple.dump' | head -c -4 > '${out}/size_field.dump.gz' && printf '\\360\\377\\377\\177' >> '${out}/size_field.dump.gz' && ulimit -v 400000 && $<TARGET_FILE:sinter-post> '${out}/size_field.dump.gz'; echo \"status $?\"")
 set_tests_properties(postprocess.cli_gzip_size_field_damaged PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
   "^[^\n]*size_field.dump.gz:1: corrupt compressed data \\(incorrect length check\\): the text is lost from this line on: ''\nstatus 1\n$")
+# An empty file inside a series stops the run naming it (it had been passed over); more atom lines than
+# NUMBER OF ATOMS announced, and a second NUMBER OF ATOMS or BOX BOUNDS in a frame, are named as such;
+# lines ending in '\r' alone are one line, which had been skipped as an unknown section.
+file(WRITE ${out}/empty.dump "")
+cli_test(empty_file_in_series "${corpus}/simple.dump|${out}/empty.dump|${corpus}/simple_next.dump" -DFAIL=1
+         "-DSTDERR=^[^\n]*/empty.dump: no frames\n$")
+cli_test(more_atom_lines "${corpus}/more_atoms.dump" -DFAIL=1
+         "-DSTDERR=^[^\n]*more_atoms.dump:12: expected 'ITEM: TIMESTEP' at the start of a frame, after the 2 atom lines that the frame before announced: '3 0 0.25 0 0.12'\n$")
+cli_test(box_twice "${corpus}/box_twice.dump" -DFAIL=1
+         "-DSTDERR=^[^\n]*box_twice.dump:9: a second ITEM: BOX BOUNDS in the frame: 'ITEM: BOX BOUNDS ff ff ff'\n$")
+cli_test(carriage_returns_only "${corpus}/cr_only.dump" -DFAIL=1
+         "-DSTDERR=^[^\n]*cr_only.dump:1: a carriage return inside the line: lines end in '\\\\n' or '\\\\r\\\\n': 'ITEM: TIMESTEP\\\\r0\\\\rITEM: NUMBER OF ATOMS\\\\r2'\n$")
 # A file cut inside its last line, which still reads as a complete one (radius 0.1 of 0.12): the missing
 # newline tells.
 cli_test(cut_last_line "${corpus}/cut_last_line.dump" -DFAIL=1

@@ -490,6 +490,31 @@ TEST(Periodic, ABoxTooNarrowForTheSearchNamesTheCutoffOrTheContactSearch) {
             "for contacts: twice the largest radius of this frame)");
 }
 
+// A later frame whose box is periodic along other axes than the first frame's (other boundary flags, no
+// flags read as non-periodic, or no box) is an error naming both: its wrapped positions would be read as
+// they stand, and the variance jumped from 0.18 to 12.
+TEST(Periodic, BoundaryFlagsThatChangeAreAnError) {
+  Frame first = lattice_frame(27, 1.9, 1, 5);
+  first.source = "p.dump";
+  first.box->periodic = {true, true, true};
+  Analysis a(first, AnalysisOptions{});
+  analyse(a, first);
+  Frame later = first;
+  later.step = 10;
+  later.step_line = 12;
+  later.box->periodic = {true, false, true};
+  EXPECT_EQ(
+      error_of([&] { analyse(a, later); }),
+      "p.dump:12: step 10: the box is periodic along x, z, in the first frame along x, y, z: the boundary "
+      "flags must not change");
+  later.box.reset();
+  EXPECT_EQ(error_of([&] { analyse(a, later); }),
+            "p.dump:12: step 10: the box is periodic along no axis, in the first frame along x, y, z: the "
+            "boundary flags must not change");
+  later.box = first.box;
+  EXPECT_EQ(analyse(a, later).variance, analyse(a, first).variance);
+}
+
 TEST(Periodic, PairAcrossTheBoundaryAndWrappedDisplacement) {
   // Two spheres of radius 1 at x = 0.5 and 9.5 in a 10-periodic box: 1 apart through the boundary.
   Frame f;
