@@ -254,7 +254,10 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
   if (!token.empty())
     lines.fail("unexpected text after the boundary flags", flags_text);
   double bounds[3][3] = {};
-  for (auto &row : bounds) {
+  std::string row_text[3];
+  std::size_t row_line[3] = {};
+  for (int d = 0; d < 3; ++d) {
+    double(&row)[3] = bounds[d];
     std::string_view line;
     if (!lines.next(line))
       lines.fail("unexpected end of file in ITEM: BOX BOUNDS", "");
@@ -269,6 +272,8 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
       lines.fail("unexpected text after the box bounds", line);
     if (!(row[0] < row[1]))
       lines.fail("expected lo < hi", line);
+    row_text[d] = line;
+    row_line[d] = lines.line_number();
   }
   box.xy = bounds[0][2];
   box.xz = bounds[1][2];
@@ -278,9 +283,16 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
   const double xshift_hi = std::max({0.0, box.xy, box.xz, box.xy + box.xz});
   box.lo = {bounds[0][0] - xshift_lo, bounds[1][0] - std::min(0.0, box.yz), bounds[2][0]};
   box.hi = {bounds[0][1] - xshift_hi, bounds[1][1] - std::max(0.0, box.yz), bounds[2][1]};
-  for (int d = 0; d < 3; ++d)
+  // Along z no tilt is removed, and lo < hi holds.
+  const std::string tilts[2] = {"xy = " + format_number(box.xy) + ", xz = " + format_number(box.xz),
+                                "yz = " + format_number(box.yz)};
+  for (int d = 0; d < 2; ++d)
     if (!(box.hi[d] > box.lo[d]))
-      lines.fail("tilt factors larger than the box", flags_text);
+      lines.fail_at(
+          row_line[d],
+          std::string("tilt factors as large as the box along ") + "xyz"[d] + " (" + tilts[d] +
+              "): its bounds, those of the tilted cell's bounding box, less their extent leave lo >= hi",
+          row_text[d]);
   return box;
 }
 

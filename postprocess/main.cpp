@@ -11,9 +11,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -126,9 +128,10 @@ CLI::Validator positive_number() {
   return CLI::Validator(
       [](const std::string &text) {
         double value = 0;
-        return sinter::parse_double(text, value) && value > 0
+        // Beyond 1e-300: a subnormal --dt loses digits in every time (1e-320 gave 9.99989e-318).
+        return sinter::parse_double(text, value) && value >= 1e-300 && value <= 1e300
                    ? std::string()
-                   : "'" + text + "' is not a positive number (accepted: a finite number > 0)";
+                   : "'" + text + "' is not a positive number (accepted: a number from 1e-300 to 1e300)";
       },
       "");
 }
@@ -183,6 +186,11 @@ std::string frames_text(std::size_t count) {
   return std::to_string(count) + (count == 1 ? " frame" : " frames");
 }
 
+// "OUTPUT: cannot write: REASON", the reason from errno (left by the failed open or write) if set.
+std::string cannot_write_csv(const std::string &output) {
+  return output + ": cannot write" + (errno != 0 ? std::string(": ") + std::strerror(errno) : "");
+}
+
 // Whether `name` is one that --vtk writes: sinter.pvd or sinter_STEP.vtp.
 bool vtk_output_name(const std::string &name) {
   static const std::regex kNames(R"(sinter\.pvd|sinter_-?[0-9]+\.vtp)");
@@ -213,6 +221,8 @@ std::string overwritten_input(const std::vector<std::string> &dumps, const std::
   if (csv_file && !vtk_dir.empty() && vtk_output_name(fs::path(csv_path).filename().string()) &&
       same(directory_of(csv_path), vtk_dir))
     return "--csv: '" + csv_path + "' is a file that --vtk '" + vtk_dir + "' writes";
+  if (csv_file && !vtk_dir.empty() && same(csv_path, vtk_dir))
+    return "--csv: '" + csv_path + "' is the directory that --vtk '" + vtk_dir + "' writes into";
   return {};
 }
 
@@ -301,11 +311,12 @@ int run(int argc, char **argv) {
   options.particle_fields = vtk.has_value();
   std::ofstream csv_file;
   const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && !vtk);
-  const std::string csv_name = csv_to_stdout ? "standard output" : csv_path;
+  const std::string csv_name = csv_to_stdout ? "standard output" : "--csv " + csv_path;
   if (!csv_path.empty() && !csv_to_stdout) {
+    errno = 0;
     csv_file.open(csv_path);
     if (!csv_file)
-      throw sinter::InputError(csv_name + ": cannot write");
+      throw sinter::InputError(cannot_write_csv(csv_name));
   }
   std::ostream *csv = csv_to_stdout ? &std::cout : csv_file.is_open() ? &csv_file : nullptr;
   if (csv)
@@ -367,8 +378,9 @@ int run(int argc, char **argv) {
                  frames_text(series.repeated_steps()).c_str(), series.first_repeated().c_str());
   if (vtk)
     vtk->finish();
+  errno = 0;
   if (csv && !csv->flush())
-    throw sinter::InputError(csv_name + ": cannot write");
+    throw sinter::InputError(cannot_write_csv(csv_name));
   if (timing)
     print_timing(first_frame, t, frames, particles);
   return 0;

@@ -55,6 +55,12 @@ VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(d
   std::filesystem::create_directories(directory_, error);
   if (error)
     throw InputError(directory_ + ": cannot create directory: " + error.message());
+  // The collection of an earlier run, which finish() rewrites: a run that stops early leaves none rather
+  // than one that mixes that run's frames with this one's files of the same names.
+  const std::string collection = directory_ + "/sinter.pvd";
+  std::filesystem::remove(collection, error);
+  if (error)
+    throw InputError(collection + ": cannot remove the collection of an earlier run: " + error.message());
 }
 
 VtkSeriesWriter::~VtkSeriesWriter() {

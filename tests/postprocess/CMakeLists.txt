@@ -108,7 +108,10 @@ cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 -DSTATUS=2
 cli_test(volume_by_number "${corpus}/simple.dump|--volume|1" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--volume: '1' is not a volume method")
 cli_test(bad_cutoff "${corpus}/simple.dump|--cutoff|0" -DFAIL=1 -DSTATUS=2
-         "-DSTDERR=--cutoff: '0' is not a positive number \\(accepted: a finite number > 0\\)")
+         "-DSTDERR=--cutoff: '0' is not a positive number \\(accepted: a number from 1e-300 to 1e300\\)")
+# A subnormal --dt would lose digits in every time.
+cli_test(subnormal_dt "${corpus}/simple.dump|--dt|1e-320" -DFAIL=1 -DSTATUS=2
+         "-DSTDERR=--dt: '1e-320' is not a positive number \\(accepted: a number from 1e-300 to 1e300\\)")
 cli_test(bad_dt "${corpus}/simple.dump|--dt|abc" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--dt: 'abc' is not a positive number")
 cli_test(bad_threads "${corpus}/simple.dump|--threads|0" -DFAIL=1 -DSTATUS=2
@@ -209,8 +212,19 @@ set_tests_properties(postprocess.named_pipe PROPERTIES LABELS postprocess PASS_R
 # A full standard output is named as such (the message had an empty name).
 add_test(NAME postprocess.cli_full_stdout COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\"")
 set_tests_properties(postprocess.cli_full_stdout PROPERTIES LABELS postprocess
-                     PASS_REGULAR_EXPRESSION "^standard output: cannot write\nstatus 1\n$")
+                     PASS_REGULAR_EXPRESSION "^standard output: cannot write: No space left on device\nstatus 1\n$")
+# A --csv that cannot be written names the option and the reason; --csv naming the --vtk directory is a
+# clash of the options (status 2), and an earlier run's sinter.pvd in the --vtk directory is removed
+# first, so that a run stopping early leaves no collection of that run's frames.
+add_test(NAME postprocess.cli_csv_cannot_write
+         COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}'; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}' --vtk '${out}'; echo \"status $?\"")
+set_tests_properties(postprocess.cli_csv_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+  "^--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv [^\n]*/cli: cannot write: Is a directory\nstatus 1\n--csv: '[^\n]*/cli' is the directory that --vtk '[^\n]*/cli' writes into\nRun with --help for more information.\nstatus 2\n$")
+add_test(NAME postprocess.cli_vtk_old_collection_removed
+         COMMAND bash -c "rm -rf '${out}/old_pvd' && mkdir -p '${out}/old_pvd' && echo old > '${out}/old_pvd/sinter.pvd' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/old_pvd' 2> /dev/null; echo \"status $?\"; ls '${out}/old_pvd'")
+set_tests_properties(postprocess.cli_vtk_old_collection_removed PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+  "^status 1\nsinter_0.vtp\nsinter_10.vtp\n$")
 
 # A time step * --dt beyond the doubles is an error naming both (it was an empty time field).
-cli_test(time_overflow "${corpus}/simple.dump|--dt|1e308" -DFAIL=1
-         "-DSTDERR=simple.dump: step 10: time = step \\* --dt 1e308 is beyond the largest number \\(1.8e308\\): choose a smaller --dt")
+cli_test(time_overflow "${corpus}/late_step.dump|--dt|1e300" -DFAIL=1
+         "-DSTDERR=late_step.dump: step 10000000000: time = step \\* --dt 1e300 is beyond the largest number \\(1.8e308\\): choose a smaller --dt")

@@ -766,7 +766,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS pp pp ff\n0 1\n1 1\n0 1\n",
                  "mem:5: expected lo < hi: '1 1'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy xz yz pp pp ff\n0 1 5\n0 1 0\n0 1 0\n",
-                 "mem:6: tilt factors larger than the box: 'xy xz yz pp pp ff'"},
+                 "mem:4: tilt factors as large as the box along x (xy = 5, xz = 0): its bounds, those of the "
+                 "tilted cell's bounding box, less their extent leave lo >= hi: '0 1 5'"},
+        BadInput{"ITEM: TIMESTEP\n0\nITEM: BOX BOUNDS xy xz yz pp pp ff\n-1 1 0\n0 1 0\n0 1 -1\n",
+                 "mem:5: tilt factors as large as the box along y (yz = -1): its bounds, those of the tilted "
+                 "cell's bounding box, less their extent leave lo >= hi: '0 1 0'"},
         BadInput{"ITEM: TIMESTEP\n0\nITEM: ATOMS id x y z radius\n",
                  "mem:3: ITEM: ATOMS before ITEM: NUMBER OF ATOMS: 'ITEM: ATOMS id x y z radius'"},
         BadInput{HEAD "ITEM: ATOMS type x y z radius\n",
