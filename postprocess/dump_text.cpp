@@ -237,8 +237,8 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
       lines.fail("expected 'xy xz yz' in triclinic box bounds", flags_text);
     token = next_token(rest);
   }
-  // Old dumps have no boundary flags: then nothing is periodic.
-  if (triclinic || !token.empty())
+  // Old dumps have no boundary flags (orthogonal or triclinic): then nothing is periodic.
+  if (!token.empty())
     for (int d = 0; d < 3; ++d) {
       if (token.empty())
         lines.fail("expected three boundary flags such as 'pp pp ff'", flags_text);

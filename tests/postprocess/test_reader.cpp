@@ -498,6 +498,14 @@ TEST(TextReader, SkipsUnknownSectionsAndReadsManyFramesAndOldBoxHeaders) {
   EXPECT_EQ(frames[1].radius, (std::vector<double>{2}));
   EXPECT_TRUE(frames[1].type.empty());
   EXPECT_FALSE(frames[1].box->any_periodic());
+  // An old triclinic header, without flags: the tilted cell's bounding box, nothing periodic.
+  const Frame tilted =
+      read_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS xy xz yz\n0 2.5 0.5\n"
+                "0 1 0\n0 1 0\nITEM: ATOMS id x y z radius\n1 0.5 0.5 0.5 0.1\n")
+          .at(0);
+  EXPECT_FALSE(tilted.box->any_periodic());
+  EXPECT_EQ(tilted.box->xy, 0.5);
+  EXPECT_EQ(tilted.box->hi[0], 2);
 }
 
 TEST(TextReader, ReadsGzipAndPlainFilesAlike) {
