@@ -284,15 +284,16 @@ Box read_box(LineReader &lines, std::string_view flags_text) {
   box.lo = {bounds[0][0] - xshift_lo, bounds[1][0] - std::min(0.0, box.yz), bounds[2][0]};
   box.hi = {bounds[0][1] - xshift_hi, bounds[1][1] - std::max(0.0, box.yz), bounds[2][1]};
   // Along z no tilt is removed, and lo < hi holds.
-  const std::string tilts[2] = {"xy = " + format_number(box.xy) + ", xz = " + format_number(box.xz),
-                                "yz = " + format_number(box.yz)};
   for (int d = 0; d < 2; ++d)
-    if (!(box.hi[d] > box.lo[d]))
+    if (!(box.hi[d] > box.lo[d])) {
+      const std::string tilts = d == 0 ? "xy = " + format_number(box.xy) + ", xz = " + format_number(box.xz)
+                                       : "yz = " + format_number(box.yz);
       lines.fail_at(
           row_line[d],
-          std::string("tilt factors as large as the box along ") + "xyz"[d] + " (" + tilts[d] +
+          std::string("tilt factors as large as the box along ") + "xyz"[d] + " (" + tilts +
               "): its bounds, those of the tilted cell's bounding box, less their extent leave lo >= hi",
           row_text[d]);
+    }
   return box;
 }
 
@@ -829,7 +830,7 @@ bool TextDumpReader::next(Frame &frame) {
     // Lines ending in '\r' alone (old Mac text) are one line to the reader, which would skip it all as
     // an unknown section.
     if (line.find('\r') != std::string_view::npos)
-      lines_.fail("a carriage return inside the line: lines end in '\\n' or '\\r\\n'", line);
+      lines_.fail(kCarriageReturnInside, line);
     const Section section = section_of(line);
     if (section.name == "TIMESTEP" && section.rest.empty())
       break;

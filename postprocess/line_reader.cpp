@@ -45,8 +45,8 @@ public:
     const int n = gzread(file_, buffer, static_cast<unsigned>(std::min<std::size_t>(size, INT_MAX)));
     int code = Z_OK;
     const char *message = gzerror(file_, &code);
-    // A truncated gzip stream is a soft error for zlib (Z_BUF_ERROR, then reads of 0 bytes): catch it at
-    // the end, before the reader takes the cut-off last line for a complete one.
+    // A truncated gzip stream is a soft error for zlib (Z_BUF_ERROR, then reads of 0 bytes): caught here,
+    // it is named as what it is, not as a file whose last line has no newline.
     if (n < 0 || (n == 0 && code == Z_BUF_ERROR)) {
       std::string_view what = code == Z_ERRNO ? std::strerror(errno) : message;
       if (what.substr(0, zlib_name_.size() + 2) == zlib_name_ + ": ") // zlib's name for the descriptor
@@ -303,16 +303,27 @@ bool LineReader::next(std::string_view &line) {
 
 void LineReader::end_of_input() {
   const std::string_view tail(data_ + begin_, end_ - begin_);
-  if (tail.find_first_not_of(" \t\r") != std::string_view::npos)
-    fail_at(line_number_ + 1, "the file ends inside this line, which has no newline: cut short", tail);
-  begin_ = end_;
+  const std::size_t text = tail.find_first_not_of(" \t\r");
+  if (text == std::string_view::npos) {
+    begin_ = end_;
+    return;
+  }
+  // Lines ending in '\r' alone (old Mac text) are one line, without a '\n'.
+  const std::size_t carriage_return = tail.find('\r', text);
+  if (carriage_return != std::string_view::npos &&
+      tail.find_first_not_of(" \t\r", carriage_return) != std::string_view::npos)
+    fail_at(line_number_ + 1, kCarriageReturnInside, tail);
+  fail_at(line_number_ + 1,
+          "the file ends inside this line, which has no newline: cut short (if the file is complete, end it "
+          "with a newline)",
+          tail);
 }
 
 std::string_view LineReader::take_line(const char *end) {
   const char *first = data_ + begin_;
   std::size_t length = static_cast<std::size_t>(end - first);
   line_begin_ = begin_;
-  begin_ = std::min(end_, begin_ + length + 1);
+  begin_ += length + 1;
   if (length > 0 && first[length - 1] == '\r')
     --length;
   ++line_number_;

@@ -17,6 +17,10 @@ namespace sinter {
 // carriage return garbled it on a terminal, a byte-order mark hid in it).
 std::string printable(std::string_view text, std::size_t most = 120);
 
+// What is wrong with a line holding a '\r' before more text (lines ending in '\r' alone, old Mac text).
+inline constexpr const char *kCarriageReturnInside =
+    "a carriage return inside the line: lines end in '\\n' or '\\r\\n'";
+
 // A source that cannot be read on (a truncated gzip stream, an I/O error): `what` says why; the line
 // reader adds the file name and the line where the input broke off (`in_text` false: corrupt compressed
 // data, found only after the text it spoils, which is lost from that line on).

@@ -23,6 +23,7 @@
 #include <new>
 #include <optional>
 #include <regex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -124,14 +125,16 @@ private:
 
 // Option values are read as text, checked by these validators (whose messages name the value and what is
 // accepted; CLI11 puts the option's name before them), then converted by the same parsers.
-CLI::Validator positive_number() {
+CLI::Validator number_in_range() {
   return CLI::Validator(
       [](const std::string &text) {
         double value = 0;
-        // Beyond 1e-300: a subnormal --dt loses digits in every time (1e-320 gave 9.99989e-318).
-        return sinter::parse_double(text, value) && value >= 1e-300 && value <= 1e300
-                   ? std::string()
-                   : "'" + text + "' is not a positive number (accepted: a number from 1e-300 to 1e300)";
+        // From 1e-300: a subnormal --dt loses digits in every time (1e-320 gave 9.99989e-318).
+        constexpr const char *kAccepted = " (accepted: a number from 1e-300 to 1e300)";
+        if (!sinter::parse_double(text, value))
+          return "'" + text + "' is not a number" + kAccepted;
+        return value >= 1e-300 && value <= 1e300 ? std::string()
+                                                 : "'" + text + "' is out of range" + kAccepted;
       },
       "");
 }
@@ -202,10 +205,16 @@ bool vtk_output_name(const std::string &name) {
 std::string overwritten_input(const std::vector<std::string> &dumps, const std::string &csv_path,
                               const std::string &vtk_dir) {
   namespace fs = std::filesystem;
-  const auto same = [](const fs::path &a, const fs::path &b) {
+  // "d/" names the directory "d" too.
+  const auto normal = [](const fs::path &p) {
+    const fs::path normal = p.lexically_normal();
+    return normal.has_filename() || !normal.has_parent_path() ? normal : normal.parent_path();
+  };
+  const auto same = [&](const fs::path &a, const fs::path &b) {
     std::error_code error;
     const bool equivalent = fs::equivalent(a, b, error);
-    return error ? fs::weakly_canonical(a, error) == fs::weakly_canonical(b, error) : equivalent;
+    return error ? fs::weakly_canonical(normal(a), error) == fs::weakly_canonical(normal(b), error)
+                 : equivalent;
   };
   const auto directory_of = [](const fs::path &p) {
     return p.has_parent_path() ? p.parent_path() : fs::path(".");
@@ -242,13 +251,13 @@ int run(int argc, char **argv) {
       ->type_name("DIR");
   std::string dt_text, volume_name, cutoff_text, threads_text;
   app.add_option("--dt", dt_text, "time step in seconds: time = step * dt")
-      ->check(positive_number())
+      ->check(number_in_range())
       ->type_name("SECONDS");
   app.add_option("--volume", volume_name, "how V is measured: gyration, hull or box (default: see above)")
       ->check(volume_method())
       ->type_name("METHOD");
   app.add_option("--cutoff", cutoff_text, "neighbour cutoff in mean radii (default 3)")
-      ->check(positive_number())
+      ->check(number_in_range())
       ->type_name("FACTOR");
   app.add_flag("--raw-variance", options.raw_variance, "variance of distances in dump length units");
   app.add_flag("--intersect", options.intersect,
@@ -286,8 +295,8 @@ int run(int argc, char **argv) {
   series.read_types(!vtk_dir.empty());
   sinter::Frame frame;
   Timing t, first_frame;
-  if (!series.next(frame))
-    throw sinter::InputError(dumps.front() + ": no frames");
+  if (!series.next(frame)) // every file gives a frame or an error
+    throw std::logic_error("the series gave no frame and no error");
   // LIGGGHTS dumps the steps before the particles are inserted too: the reference is the first frame
   // with particles.
   std::size_t empty_frames = 0;
@@ -302,15 +311,8 @@ int run(int argc, char **argv) {
 
   options.volume =
       volume.value_or(frame.box && frame.box->all_periodic() ? VolumeMethod::Box : VolumeMethod::Gyration);
-  // The .vtp files are written while the next frame is read and analysed, but for VTK inputs.
-  std::optional<sinter::VtkSeriesWriter> vtk;
-  if (!vtk_dir.empty())
-    vtk.emplace(vtk_dir);
-  const bool vtk_inputs = std::any_of(dumps.begin(), dumps.end(),
-                                      [](const std::string &path) { return sinter::is_vtk_file(path); });
-  options.particle_fields = vtk.has_value();
   std::ofstream csv_file;
-  const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && !vtk);
+  const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && vtk_dir.empty());
   const std::string csv_name = csv_to_stdout ? "standard output" : "--csv " + csv_path;
   if (!csv_path.empty() && !csv_to_stdout) {
     errno = 0;
@@ -319,8 +321,24 @@ int run(int argc, char **argv) {
       throw sinter::InputError(cannot_write_csv(csv_name));
   }
   std::ostream *csv = csv_to_stdout ? &std::cout : csv_file.is_open() ? &csv_file : nullptr;
+  // Each row is checked as it is written (errno then tells why): a failed stream writes nothing more.
+  const auto write_csv = [&](const auto &write) {
+    errno = 0;
+    write(*csv);
+    if (!*csv)
+      throw sinter::InputError(cannot_write_csv(csv_name));
+  };
   if (csv)
-    *csv << "step,time,n,densification,variance,theta_mean_deg,coordination_mean\n";
+    write_csv([](std::ostream &out) {
+      out << "step,time,n,densification,variance,theta_mean_deg,coordination_mean\n";
+    });
+  // The .vtp files are written while the next frame is read and analysed, but for VTK inputs.
+  std::optional<sinter::VtkSeriesWriter> vtk;
+  if (!vtk_dir.empty())
+    vtk.emplace(vtk_dir);
+  const bool vtk_inputs = std::any_of(dumps.begin(), dumps.end(),
+                                      [](const std::string &path) { return sinter::is_vtk_file(path); });
+  options.particle_fields = vtk.has_value();
 
   const auto start_reference = Clock::now();
   sinter::Analysis analysis(frame, options);
@@ -345,10 +363,12 @@ int run(int argc, char **argv) {
                                  " is beyond the largest number (1.8e308): choose a smaller --dt");
       if (csv) {
         const auto start = Clock::now();
-        *csv << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
-             << sinter::format_number(m.densification) << ',' << sinter::format_number(m.variance) << ','
-             << sinter::format_number(m.theta_mean_deg) << ',' << sinter::format_number(m.coordination_mean)
-             << '\n';
+        write_csv([&](std::ostream &out) {
+          out << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
+              << sinter::format_number(m.densification) << ',' << sinter::format_number(m.variance) << ','
+              << sinter::format_number(m.theta_mean_deg) << ',' << sinter::format_number(m.coordination_mean)
+              << '\n';
+        });
         t.csv += seconds_since(start);
       }
       if (vtk) {
@@ -378,9 +398,8 @@ int run(int argc, char **argv) {
                  frames_text(series.repeated_steps()).c_str(), series.first_repeated().c_str());
   if (vtk)
     vtk->finish();
-  errno = 0;
-  if (csv && !csv->flush())
-    throw sinter::InputError(cannot_write_csv(csv_name));
+  if (csv)
+    write_csv([](std::ostream &out) { out.flush(); });
   if (timing)
     print_timing(first_frame, t, frames, particles);
   return 0;

@@ -81,11 +81,11 @@ cli_test(more_atom_lines "${corpus}/more_atoms.dump" -DFAIL=1
 cli_test(box_twice "${corpus}/box_twice.dump" -DFAIL=1
          "-DSTDERR=^[^\n]*box_twice.dump:9: a second ITEM: BOX BOUNDS in the frame: 'ITEM: BOX BOUNDS ff ff ff'\n$")
 cli_test(carriage_returns_only "${corpus}/cr_only.dump" -DFAIL=1
-         "-DSTDERR=^[^\n]*cr_only.dump:1: a carriage return inside the line: lines end in '\\\\n' or '\\\\r\\\\n': 'ITEM: TIMESTEP\\\\r0\\\\rITEM: NUMBER OF ATOMS\\\\r2'\n$")
+         "-DSTDERR=^[^\n]*cr_only.dump:1: a carriage return inside the line: lines end in '\\\\n' or '\\\\r\\\\n': 'ITEM: TIMESTEP\\\\r0\\\\rITEM: NUMBER OF ATOMS\\\\r3\\\\r[^\n]*\\.\\.\\.'\n$")
 # A file cut inside its last line, which still reads as a complete one (radius 0.1 of 0.12): the missing
 # newline tells.
 cli_test(cut_last_line "${corpus}/cut_last_line.dump" -DFAIL=1
-         "-DSTDERR=^[^\n]*cut_last_line.dump:12: the file ends inside this line, which has no newline: cut short: '3 2 0 0.25 0 0.1'\n$")
+         "-DSTDERR=^[^\n]*cut_last_line.dump:12: the file ends inside this line, which has no newline: cut short \\(if the file is complete, end it with a newline\\): '3 2 0 0.25 0 0.1'\n$")
 cli_test(truncated "${corpus}/truncated.dump" -DFAIL=1
          "-DSTDERR=^[^\n]*truncated.dump:11: unexpected end of file: ITEM: ATOMS announced 3 atoms, found 2: ''\n$")
 cli_test(bad_number "${corpus}/bad_number.dump" -DFAIL=1
@@ -108,12 +108,12 @@ cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 -DSTATUS=2
 cli_test(volume_by_number "${corpus}/simple.dump|--volume|1" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--volume: '1' is not a volume method")
 cli_test(bad_cutoff "${corpus}/simple.dump|--cutoff|0" -DFAIL=1 -DSTATUS=2
-         "-DSTDERR=--cutoff: '0' is not a positive number \\(accepted: a number from 1e-300 to 1e300\\)")
+         "-DSTDERR=--cutoff: '0' is out of range \\(accepted: a number from 1e-300 to 1e300\\)")
 # A subnormal --dt would lose digits in every time.
 cli_test(subnormal_dt "${corpus}/simple.dump|--dt|1e-320" -DFAIL=1 -DSTATUS=2
-         "-DSTDERR=--dt: '1e-320' is not a positive number \\(accepted: a number from 1e-300 to 1e300\\)")
+         "-DSTDERR=--dt: '1e-320' is out of range \\(accepted: a number from 1e-300 to 1e300\\)")
 cli_test(bad_dt "${corpus}/simple.dump|--dt|abc" -DFAIL=1 -DSTATUS=2
-         "-DSTDERR=--dt: 'abc' is not a positive number")
+         "-DSTDERR=--dt: 'abc' is not a number \\(accepted: a number from 1e-300 to 1e300\\)")
 cli_test(bad_threads "${corpus}/simple.dump|--threads|0" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--threads: '0' is not a whole number from 1 to 1024")
 # time = step * dt to 15 digits: 10 * 7e-8 is 7.000000000000001e-07 in doubles.
@@ -159,8 +159,8 @@ add_test(NAME postprocess.cli_vtk_cannot_write
 set_tests_properties(postprocess.cli_vtk_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
   "^[^\n]*blocked_vtk/sinter_10.vtp: cannot write: Error opening output file [^\n]*; Error code \"Is a directory\"\nstatus 1\n[^\n]*full_vtk/sinter_0.vtp: cannot write: No space left on device\nstatus 1\n$")
 
-# The .vtp of frame 20 cannot be written, and the next file's frame has a duplicate id: the write error
-# comes first, as its frame does (the file was being written while the next frame was read).
+# The .vtp of step 10 cannot be written, and the next file's frame (step 20) has a duplicate id: the write
+# error comes first, as its frame does (the file was being written while the next frame was read).
 add_test(NAME postprocess.cli_vtk_write_error_first
          COMMAND bash -c "rm -rf '${out}/blocked_first' && mkdir -p '${out}/blocked_first/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/blocked_first'; echo \"status $?\"")
 set_tests_properties(postprocess.cli_vtk_write_error_first PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
@@ -213,13 +213,14 @@ set_tests_properties(postprocess.named_pipe PROPERTIES LABELS postprocess PASS_R
 add_test(NAME postprocess.cli_full_stdout COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\"")
 set_tests_properties(postprocess.cli_full_stdout PROPERTIES LABELS postprocess
                      PASS_REGULAR_EXPRESSION "^standard output: cannot write: No space left on device\nstatus 1\n$")
-# A --csv that cannot be written names the option and the reason; --csv naming the --vtk directory is a
+# A --csv that cannot be written names the option and the reason, also when the rows fill the stream's
+# buffer before the end (400 frames: the reason had been lost, and every frame still analysed); --csv naming the --vtk directory is a
 # clash of the options (status 2), and an earlier run's sinter.pvd in the --vtk directory is removed
 # first, so that a run stopping early leaves no collection of that run's frames.
 add_test(NAME postprocess.cli_csv_cannot_write
-         COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}'; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}' --vtk '${out}'; echo \"status $?\"")
+         COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post-gen> 30 400 '${out}/many_frames.dump' > /dev/null && $<TARGET_FILE:sinter-post> '${out}/many_frames.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}'; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}' --vtk '${out}'; echo \"status $?\"")
 set_tests_properties(postprocess.cli_csv_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
-  "^--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv [^\n]*/cli: cannot write: Is a directory\nstatus 1\n--csv: '[^\n]*/cli' is the directory that --vtk '[^\n]*/cli' writes into\nRun with --help for more information.\nstatus 2\n$")
+  "^--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv [^\n]*/cli: cannot write: Is a directory\nstatus 1\n--csv: '[^\n]*/cli' is the directory that --vtk '[^\n]*/cli' writes into\nRun with --help for more information.\nstatus 2\n$")
 add_test(NAME postprocess.cli_vtk_old_collection_removed
          COMMAND bash -c "rm -rf '${out}/old_pvd' && mkdir -p '${out}/old_pvd' && echo old > '${out}/old_pvd/sinter.pvd' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/old_pvd' 2> /dev/null; echo \"status $?\"; ls '${out}/old_pvd'")
 set_tests_properties(postprocess.cli_vtk_old_collection_removed PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION

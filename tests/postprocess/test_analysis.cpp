@@ -191,6 +191,56 @@ TEST(RemoveRotation, FlatStraightAndTwoParticleCompactsTurnedGiveZeroAngle) {
   }
 }
 
+// A mirror image has no rotation onto the first frame; the option takes the best proper one. An exact 5 x 4 x
+// 3 lattice (about its centroid: G = diag(8, 5, 8/3) per particle, spacing 2) mirrored in x and shrunk by s
+// has S = s diag(-8, 5, 8/3), whose best rotation is the half turn about y, diag(-1, 1, -1) (tr R S = s (8 +
+// 5 - 8/3), the largest of the four sign choices): u_i = s diag(1, 1, -1) p_i - p_i, p_i = r_i,0 - c0. The
+// identity, which the polar-factor iteration took for a reflection, gives u_i = s diag(-1, 1, 1) p_i - p_i
+// instead.
+TEST(RemoveRotation, MirrorImageTakesTheBestProperRotation) {
+  const double s = 0.9;
+  Frame first;
+  first.resize(60);
+  std::size_t k = 0;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int l = 0; l < 3; ++l, ++k) {
+        first.id[k] = static_cast<std::int64_t>(k + 1);
+        first.x[k] = 2.0 * i - 4;
+        first.y[k] = 2.0 * j - 3;
+        first.z[k] = 2.0 * l - 2;
+        first.radius[k] = 1;
+      }
+  Frame mirrored = first;
+  mirrored.step = 10;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    mirrored.x[i] = -s * first.x[i];
+    mirrored.y[i] = s * first.y[i];
+    mirrored.z[i] = s * first.z[i];
+  }
+  // The mean theta of u_i = diag(a, b, c) p_i - p_i, in degrees.
+  const auto mean_theta = [&](double a, double b, double c) {
+    double sum = 0;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      const double p[3] = {first.x[i], first.y[i], first.z[i]};
+      const double u[3] = {(a - 1) * p[0], (b - 1) * p[1], (c - 1) * p[2]};
+      const double cross[3] = {u[1] * p[2] - u[2] * p[1], u[2] * p[0] - u[0] * p[2],
+                               u[0] * p[1] - u[1] * p[0]};
+      sum += std::atan2(std::hypot(cross[0], cross[1], cross[2]), -(u[0] * p[0] + u[1] * p[1] + u[2] * p[2]));
+    }
+    return sum / static_cast<double>(first.size()) * 180 / 3.14159265358979323846;
+  };
+  AnalysisOptions plain, derotated;
+  derotated.remove_rotation = true;
+  Analysis a(first, plain), b(first, derotated);
+  analyse(a, first);
+  analyse(b, first);
+  const double expected = mean_theta(s, s, -s), unturned = mean_theta(-s, s, s);
+  EXPECT_NEAR(analyse(b, mirrored).theta_mean_deg, expected, 1e-9);
+  EXPECT_NEAR(analyse(a, mirrored).theta_mean_deg, unturned, 1e-9);
+  EXPECT_GT(std::fabs(expected - unturned), 1);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryVolume, AffineShrink,
                          ::testing::Values(VolumeMethod::Gyration, VolumeMethod::Hull, VolumeMethod::Box));
 

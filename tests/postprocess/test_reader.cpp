@@ -165,7 +165,9 @@ TEST(TextReader, ReadsNumbersBitExactInEveryFieldPosition) {
   ASSERT_EQ(id % 2, 1u);
   EXPECT_EQ(error_of([&] { read_text(text.substr(0, text.size() - 1)); }),
             "mem:" + std::to_string(id + 5) +
-                ": the file ends inside this line, which has no newline: cut short: '" + last_line + "'");
+                ": the file ends inside this line, which has no newline: cut short (if the file is complete, "
+                "end it with a newline): '" +
+                last_line + "'");
   for (std::size_t k = 0; k < numbers.size(); ++k) {
     const double expected = std::strtod(numbers[k], nullptr);
     EXPECT_EQ(f.x[k], expected) << numbers[k];
