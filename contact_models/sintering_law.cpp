@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <utility>
 
 namespace sintering {
@@ -50,9 +52,39 @@ bool CoefficientTable::setTemperature(double temperature) {
   if (temperature == temperature_)
     return false;
   temperature_ = temperature;
-  for (std::size_t k = 0; k < materials_.size(); ++k)
+  problem_.clear();
+  for (std::size_t k = 0; k < materials_.size(); ++k) {
     coefficients_[k] = makeCoefficients(materials_[k], temperature);
+    const int itype = static_cast<int>(k) / stride_, jtype = static_cast<int>(k) % stride_;
+    if (itype > 0 && jtype > 0 && problem_.empty()) {
+      const std::string problem = coefficientProblem(materials_[k], coefficients_[k], temperature);
+      if (!problem.empty())
+        problem_ = problem + " (atom types " + std::to_string(itype) + " " + std::to_string(jtype) + ")";
+    }
+  }
   return true;
+}
+
+std::string coefficientProblem(const Material &m, const Coefficients &c, double temperature) {
+  const double delta_b = diffusionParameter(m, temperature);
+  std::ostringstream out;
+  out << "at T = " << temperature << " K ";
+  if (!(delta_b >= std::numeric_limits<double>::min() && std::isfinite(delta_b))) {
+    out << "the diffusion parameter Delta_b = Omega delta_b D_0b exp(-Q_b / (R T)) / (k T) of Eq. (2c) is "
+        << delta_b << " m^5/(N s) (activationEnergy = " << m.activationEnergy
+        << " J/mol, boundaryDiffusivity = " << m.boundaryDiffusivity
+        << " m^3/s, atomicVolume = " << m.atomicVolume
+        << " m^3), outside the doubles: its dashpots 1 / Delta_b are not finite; a temperature, activation "
+           "energy or diffusivity nearer the material's";
+    return out.str();
+  }
+  if (!std::isfinite(c.tangentialViscosity) || !std::isfinite(c.inverseTimeUnit)) {
+    out << "tangentialViscosity = " << m.tangentialViscosity
+        << " and solidSurfaceEnergy = " << m.surfaceEnergy << " J/m^2 with Delta_b = " << delta_b
+        << " m^5/(N s) give dashpot or time-scale coefficients beyond the doubles (Eqs. 2a, 2b)";
+    return out.str();
+  }
+  return {};
 }
 
 namespace exact {

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace sintering {
@@ -162,8 +163,11 @@ double stepAveragedNormalDashpot(const Coefficients &c, double equivalent_radius
 class CoefficientTable {
 public:
   void setMaterials(int ntypes, std::vector<Material> materials);
-  // Returns true when the coefficients were recomputed.
+  // Returns true when the coefficients were recomputed; problem() then says whether they are usable.
   bool setTemperature(double temperature);
+  // Empty, or what makes the coefficients of the last temperature unusable (coefficientProblem), with the
+  // atom types.
+  const std::string &problem() const { return problem_; }
   const Coefficients &at(int itype, int jtype) const { return coefficients_[itype * stride_ + jtype]; }
   const Material &material(int itype, int jtype) const { return materials_[itype * stride_ + jtype]; }
   double temperature() const { return temperature_; }
@@ -173,7 +177,21 @@ private:
   double temperature_ = 0.0;
   std::vector<Material> materials_;
   std::vector<Coefficients> coefficients_;
+  std::string problem_;
 };
+
+// Empty when Delta_b (Eq. 2c) is a positive, finite double at `temperature` and so are the coefficients
+// made from it; otherwise what is wrong, naming the temperature and the properties: values inside their
+// ranges may still leave the doubles (exp(-Q_b / (R T)) is 0 for copper below about 15 K), and the
+// dashpots 1 / Delta_b would be infinite.
+std::string coefficientProblem(const Material &material, const Coefficients &c, double temperature);
+
+// True when a contact's overlap h reached the radius of its smaller sphere (of the sphere, at a wall): the
+// attraction of Eq. (2a) never ends, so a long enough run pulls the centres together, where the contact
+// has no direction.
+inline bool overlapBeyondLaw(double overlap, double radius_i, double radius_j, bool wall) {
+  return !(overlap < (wall ? radius_i : std::min(radius_i, radius_j)));
+}
 
 // The exact quasi-static (massless) two-sphere solution: N = 0 gives
 //   dh/dt = F_s / c_n = 8 Delta_b gamma_s (A R* + B a) / a^4,  A = 4 (1 - cos(psi/2)), B = sin(psi/2),

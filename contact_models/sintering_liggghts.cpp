@@ -127,7 +127,17 @@ void Parameters::refresh() {
       stopOnThisRank(lmp, out.str());
     }
   }
-  table_.setTemperature(temperature);
+  // LIGGGHTS' timestep command takes any number; the law integrates forward only, and beyond 1e20 s (the
+  // time scale of 22 um copper spheres is 1e8 s) its products overflow.
+  constexpr double kLongestStep = 1e20;
+  if (!(update->dt > 0.0 && update->dt <= kLongestStep)) {
+    std::ostringstream out;
+    out << "sintering: timestep = " << update->dt << " s at step " << update_step_
+        << " is outside the accepted range (0, " << kLongestStep << "] s";
+    stopOnThisRank(lmp, out.str());
+  }
+  if (table_.setTemperature(temperature) && !table_.problem().empty())
+    stopOnThisRank(lmp, "sintering: at step " + std::to_string(update_step_) + ", " + table_.problem());
 }
 
 void ContactCounts::connect() {
@@ -163,6 +173,32 @@ void ModelState::registerSettings(Settings &settings) {
   settings.registerOnOff("implicitDashpot", implicit, true);
   settings.registerOnOff("stabilityCheck", stability_check, true);
   settings.registerDoubleSetting("maxOverlapChange", max_overlap_change, 1.0);
+  checkSettingWords();
+}
+
+void ModelState::checkSettingWords() const {
+  // LIGGGHTS 3.8's Settings read the word after a keyword without looking whether there is one (at the
+  // end of a fix wall/gran line a crash, of a pair_style line text of an earlier command) and take any
+  // text for a number (atof): so the words of the command being read (pair_style or fix wall/gran, whose
+  // model this is) are checked before they parse them.
+  const int narg = lmp_->input->narg;
+  char **const arg = lmp_->input->arg;
+  for (int k = 0; k < narg; ++k) {
+    const std::string key = arg[k];
+    const bool on_off = key == "implicitDashpot" || key == "stabilityCheck";
+    if (!on_off && key != "maxOverlapChange")
+      continue;
+    const std::string accepted = on_off ? "on or off" : "a number in [0, inf), 0 = off";
+    if (k + 1 >= narg)
+      lmp_->error->all(FLERR, ("sintering: " + key + " needs a value (" + accepted + ")").c_str());
+    const std::string value = arg[k + 1];
+    char *end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    const bool valid = on_off ? value == "on" || value == "off"
+                              : !value.empty() && *end == '\0' && number >= 0.0 && std::isfinite(number);
+    if (!valid)
+      lmp_->error->all(FLERR, ("sintering: " + key + " = " + value + " is not " + accepted).c_str());
+  }
 }
 
 void ModelState::connect(const char *caller, bool tangential) {
@@ -214,6 +250,17 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
       << "). Stable here: massScaling >= " << mass_scaling * ratio / kExplicitStabilityLimit
       << " (the densities scaled accordingly) or timestep <= " << kExplicitStabilityLimit * mass / dashpot
       << " s; the neck keeps growing, so allow a margin, or use 'implicitDashpot on'";
+  stopOnThisRank(lmp, out.str());
+}
+
+void reportOverlapBeyondLaw(LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall, double overlap,
+                            double radius) {
+  std::ostringstream out;
+  out << who << ": the overlap of the contact of " << contactName(atom_i, atom_j, wall)
+      << " is h = " << overlap << " m, as large as the radius " << radius
+      << " m of the smaller sphere: the attraction of Eq. (2a) never ends, so the law pulls the centres "
+         "together (where the contact has no direction), far beyond the neck's equilibrium size; the run "
+         "went on past the end of sintering, or the spheres were placed into each other";
   stopOnThisRank(lmp, out.str());
 }
 

@@ -168,6 +168,9 @@ public:
   std::vector<WallContactSink *> wall_sinks;
 
 private:
+  // Stops when a setting of this model in the command being read has no value or a bad one.
+  void checkSettingWords() const;
+
   LAMMPS_NS::LAMMPS *lmp_;
 };
 
@@ -202,6 +205,10 @@ void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i
 
 // Stops the run when a contact's overlap would change in one step by more than `limit` times
 // max(h, kOverlapFloor R*), with the largest time step that would not.
+// Stops at a contact whose overlap reached the radius of its smaller sphere (overlapBeyondLaw).
+[[noreturn]] void reportOverlapBeyondLaw(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j,
+                                         bool wall, double overlap, double radius);
+
 void reportOverlapJump(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall,
                        double ratio, double limit, double overlap, double equivalent_radius, double dt);
 

@@ -157,6 +157,36 @@ file(WRITE ${OVERRIDES}/schedule_infinite.in "unfix sinterTemperature\nvariable 
 refusal_test(schedule_infinite "variable sinteringTemperature at step 6: sinteringTemperature = inf is not finite"
              -var overrides ${OVERRIDES}/schedule_infinite.in)
 
+# A model keyword without its value or with a bad one: LIGGGHTS' own parser read past the end of the line
+# (a crash for fix wall/gran) or took any text for a number.
+file(WRITE ${OVERRIDES}/wall_keyword_without_value.in
+     "fix w all wall/gran model sintering tangential sintering primitive type 1 zplane -1e-3 maxOverlapChange\n")
+refusal_test(wall_keyword_without_value "sintering: maxOverlapChange needs a value \\(a number in \\[0, inf\\), 0 = off\\)"
+             -var overrides ${OVERRIDES}/wall_keyword_without_value.in)
+file(WRITE ${OVERRIDES}/pair_keyword_bad_value.in "pair_style gran model sintering tangential sintering maxOverlapChange abc\n")
+refusal_test(pair_keyword_bad_value "sintering: maxOverlapChange = abc is not a number in \\[0, inf\\), 0 = off"
+             -var overrides ${OVERRIDES}/pair_keyword_bad_value.in)
+file(WRITE ${OVERRIDES}/pair_keyword_without_value.in "pair_style gran model sintering tangential sintering implicitDashpot\n")
+refusal_test(pair_keyword_without_value "sintering: implicitDashpot needs a value \\(on or off\\)"
+             -var overrides ${OVERRIDES}/pair_keyword_without_value.in)
+# Values inside their ranges whose Delta_b (Eq. 2c) leaves the doubles (had run on with NaN forces), a
+# time step backwards (had run time backwards), and spheres placed into each other (a NaN direction at
+# coinciding centres).
+refusal_test(diffusion_underflow "at T = 10 K the diffusion parameter Delta_b = .* is 0 m\\^5/\\(N s\\)" -var temperature 10)
+file(WRITE ${OVERRIDES}/in.timestep_negative "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
+     "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
+     "create_box 1 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 4.3e-5 0 0 units box\n"
+     "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\nvariable beta index 1\n"
+     "include ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
+     "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
+     "timestep -1\nrun 1\n")
+add_test(NAME refuse.timestep_negative COMMAND ${EXPECT} ${WORK}/refuse_timestep_negative
+         "timestep = -1 s at step 0 is outside the accepted range \\(0, 1e\\+20\\] s"
+         $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.timestep_negative -log none -echo none)
+set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
+refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
+             -var h0 1.2)
+
 # 1000 spheres in contact, 100 steps: 1 vs 2 MPI ranks, the plugin, and restarts.
 add_executable(compare_dumps compare_dumps.cpp)
 target_compile_options(compare_dumps PRIVATE ${SINTER_WARNINGS})
