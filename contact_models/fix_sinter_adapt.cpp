@@ -129,12 +129,21 @@ void FixSinterAdapt::end_of_step() {
   const double speed = largestSpeedPerRadius();
   if (speed > 0.0)
     dt = std::min(dt, displacement_ / speed);
-  dt = std::min({dt, kMaxGrowth * update->dt, dt_max_});
-  dt = std::max(dt, dt_min_);
+  useStep(boundedStep(std::min(dt, kMaxGrowth * update->dt)));
+}
+
+void FixSinterAdapt::setup(int) { useStep(boundedStep(update->dt)); }
+
+double FixSinterAdapt::boundedStep(double dt) const {
+  dt = std::clamp(dt, dt_min_, dt_max_);
   // Past `until` (the rest of a run chunk) the steps shrink to dtMin, so that time hardly advances.
   const double remaining = until_ - update->get_cur_time();
   if (until_ > 0.0)
     dt = remaining > 0.0 ? std::min(dt, remaining) : dt_min_;
+  return dt;
+}
+
+void FixSinterAdapt::useStep(double dt) {
   if (dt != update->dt)
     setTimeStep(lmp, dt, false);
 }

@@ -27,6 +27,8 @@ public:
   FixSinterAdapt(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
   int setmask() override;
   void init() override;
+  // The first step of a run, the script's timestep, is bounded as the later ones are.
+  void setup(int) override;
   void setup_pre_force(int) override { wall_contacts_.clear(); }
   void pre_force(int) override { wall_contacts_.clear(); }
   void addWallContact(const WallContact &contact) override { wall_contacts_.push_back(contact); }
@@ -34,6 +36,10 @@ public:
   double compute_vector(int index) override;
 
 private:
+  // dt within [dtMin, dtMax], and ending by `until` (dtMin past it).
+  double boundedStep(double dt) const;
+  // Sets the time step from the next step on when it differs.
+  void useStep(double dt);
   double largestNeckRate();
   double largestSpeedPerRadius();
 

@@ -187,6 +187,12 @@ set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
+# fix sinter/adapt bounds the first step of a run too: the script's timestep 1e6 s becomes dtMax = 100 s
+# (it had been taken, and the solve stopped at once with atom 1 moving 0.16 radii).
+add_test(NAME adapt.first_step_bounded
+         COMMAND bash -c "mkdir -p '${WORK}/adapt_first_step' && cd '${WORK}/adapt_first_step' && $<TARGET_FILE:liggghts-sinter> -in '${CASES}/two_spheres/in.two_spheres' -log none -echo none -var cases '${CASES}' -var out t.csv -var integrator quasistatic -var timestepping adaptive -var dt 1e6 -var dtMax 100 -var tend 1e4 > run.out 2>&1 && sed -n 2p t.csv | cut -d, -f1")
+set_tests_properties(adapt.first_step_bounded PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^100\n$")
+
 # 1000 spheres in contact, 100 steps: 1 vs 2 MPI ranks, the plugin, and restarts.
 add_executable(compare_dumps compare_dumps.cpp)
 target_compile_options(compare_dumps PRIVATE ${SINTER_WARNINGS})
