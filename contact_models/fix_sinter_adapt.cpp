@@ -8,6 +8,7 @@
 #include "atom.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -22,6 +23,8 @@ constexpr double kMaxGrowth = 2.0;
 }
 
 FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), parameters_(lmp) {
+  if (igroup != 0)
+    error->fix_error(FLERR, this, "must be applied to group all (the time step is the whole system's)");
   bool has_change = false, has_min = false, has_max = false;
   for (int k = 3; k < narg; k += 2) {
     if (k + 1 >= narg)
@@ -76,6 +79,12 @@ int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP | FixConst::PRE_FOR
 void FixSinterAdapt::init() {
   if (!force->pair_match("gran", 0))
     error->fix_error(FLERR, this, "needs pair_style gran model sintering");
+  for (int k = 0; k < modify->nfix; ++k)
+    if (modify->fix[k] != this && std::string(modify->fix[k]->style) == style)
+      error->fix_error(FLERR, this,
+                       ("a second fix sinter/adapt ('" + std::string(modify->fix[k]->id) +
+                        "') would set the time step too: keep one")
+                           .c_str());
   parameters_.connect("fix sinter/adapt", false);
 }
 

@@ -187,6 +187,14 @@ set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
+# Two fix sinter/adapt would both set the time step; one on a group other than all is refused too (the time
+# step is the whole system's). Both had been accepted.
+file(WRITE ${OVERRIDES}/two_adapt.in "fix adapt2 all sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\n")
+refusal_test(two_adapt "a second fix sinter/adapt \\('adapt'\\) would set the time step too: keep one"
+             -var integrator quasistatic -var timestepping adaptive -var tend 1e3 -var overrides ${OVERRIDES}/two_adapt.in)
+file(WRITE ${OVERRIDES}/adapt_group.in "group first id 1\nfix adapt2 first sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\n")
+refusal_test(adapt_group "sinter/adapt .*must be applied to group all \\(the time step is the whole system's\\)"
+             -var integrator quasistatic -var overrides ${OVERRIDES}/adapt_group.in)
 # fix sinter/adapt bounds the first step of a run too: the script's timestep 1e6 s becomes dtMax = 100 s
 # (it had been taken, and the solve stopped at once with atom 1 moving 0.16 radii).
 add_test(NAME adapt.first_step_bounded
