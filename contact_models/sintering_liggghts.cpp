@@ -56,16 +56,39 @@ std::string contactName(int atom_i, int atom_j, bool wall) {
 } // namespace
 
 FixPropertyGlobal *Parameters::findScalar(const ParameterSpec &spec, const char *caller) {
-  return static_cast<FixPropertyGlobal *>(
+  auto *fix = static_cast<FixPropertyGlobal *>(
       modify->find_fix_property(spec.name, "property/global", "scalar", 0, 0, caller, false));
+  if (!fix)
+    rejectOtherShape(spec, caller);
+  return fix;
+}
+
+void Parameters::rejectOtherShape(const ParameterSpec &spec, const char *caller) {
+  const int ntypes = atom->ntypes;
+  const bool scalar = spec.shape == Shape::Scalar;
+  for (const char *shape : {"scalar", "vector", "peratomtypepair"}) {
+    const bool expected = std::string(shape) == (scalar ? "scalar" : "peratomtypepair");
+    const int length = std::string(shape) == "scalar" ? 0 : std::string(shape) == "vector" ? 1 : ntypes;
+    if (!expected &&
+        modify->find_fix_property(spec.name, "property/global", shape, length, length, caller, false)) {
+      std::ostringstream out;
+      out << caller << ": property " << spec.name << " is given as a " << shape << ", but it is "
+          << (scalar ? "a scalar: 'fix ID all property/global "
+                     : "per atom type pair: 'fix ID all property/global ")
+          << spec.name << (scalar ? " scalar VALUE'" : " peratomtypepair NTYPES V11 V12 ... VNN'");
+      error->all(FLERR, out.str().c_str());
+    }
+  }
 }
 
 double Parameters::readPairValue(const ParameterSpec &spec, int itype, int jtype, const char *caller) {
   const int ntypes = atom->ntypes;
   auto *fix = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
       spec.name, "property/global", "peratomtypepair", ntypes, ntypes, caller, false));
-  if (!fix)
+  if (!fix) {
+    rejectOtherShape(spec, caller);
     error->all(FLERR, missingMessage(spec, caller).c_str());
+  }
   const double value = fix->compute_array(itype - 1, jtype - 1);
   requireValid(error, spec, value, caller,
                " for atom types " + std::to_string(itype) + " " + std::to_string(jtype));

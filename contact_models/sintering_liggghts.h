@@ -62,6 +62,9 @@ private:
   void refresh();
   double readPairValue(const ParameterSpec &spec, int itype, int jtype, const char *caller);
   LAMMPS_NS::FixPropertyGlobal *findScalar(const ParameterSpec &spec, const char *caller);
+  // Stops when the property is defined, but with another shape than its specification's (it had been taken
+  // for missing, or, for the optional massScaling, silently ignored).
+  void rejectOtherShape(const ParameterSpec &spec, const char *caller);
 
   CoefficientTable table_;
   double constant_temperature_ = 0.0;

@@ -187,6 +187,16 @@ set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
+# A property of the wrong shape is named as such (it had been reported as missing; massScaling, optional,
+# had been ignored).
+file(WRITE ${OVERRIDES}/mass_scaling_shape.in
+     "unfix sinterMassScaling\nfix sinterMassScaling2 all property/global massScaling peratomtypepair 1 1e12\n")
+refusal_test(mass_scaling_shape "property massScaling is given as a peratomtypepair, but it is a scalar"
+             -var overrides ${OVERRIDES}/mass_scaling_shape.in)
+file(WRITE ${OVERRIDES}/dihedral_shape.in
+     "unfix sinterDihedral\nfix sinterDihedral all property/global dihedralAngle scalar 146\n")
+refusal_test(dihedral_shape "property dihedralAngle is given as a scalar, but it is per atom type pair"
+             -var overrides ${OVERRIDES}/dihedral_shape.in)
 # Two fix sinter/adapt would both set the time step; one on a group other than all is refused too (the time
 # step is the whole system's). Both had been accepted.
 file(WRITE ${OVERRIDES}/two_adapt.in "fix adapt2 all sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\n")
