@@ -41,11 +41,11 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
       neck_change_ = value;
       has_change = true;
     } else if (key == "dtMin") {
-      require(value > 0.0, "(0, inf) s");
+      require(value > 0.0 && value <= kLongestStep, kStepRange);
       dt_min_ = value;
       has_min = true;
     } else if (key == "dtMax") {
-      require(value > 0.0, "(0, inf) s");
+      require(value > 0.0 && value <= kLongestStep, kStepRange);
       dt_max_ = value;
       has_max = true;
     } else if (key == "displacement") {
@@ -141,7 +141,10 @@ void FixSinterAdapt::end_of_step() {
   useStep(boundedStep(std::min(dt, kMaxGrowth * update->dt)));
 }
 
-void FixSinterAdapt::setup(int) { useStep(boundedStep(update->dt)); }
+void FixSinterAdapt::setup_pre_force(int) {
+  useStep(boundedStep(update->dt));
+  wall_contacts_.clear();
+}
 
 double FixSinterAdapt::boundedStep(double dt) const {
   dt = std::clamp(dt, dt_min_, dt_max_);

@@ -27,9 +27,9 @@ public:
   FixSinterAdapt(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
   int setmask() override;
   void init() override;
-  // The first step of a run, the script's timestep, is bounded as the later ones are.
-  void setup(int) override;
-  void setup_pre_force(int) override { wall_contacts_.clear(); }
+  // The first step of a run, the script's timestep, is bounded as the later ones are: before the set-up's
+  // force pass, whose forces (the implicit dashpot's gain, the models' checks) depend on it.
+  void setup_pre_force(int) override;
   void pre_force(int) override { wall_contacts_.clear(); }
   void addWallContact(const WallContact &contact) override { wall_contacts_.push_back(contact); }
   void end_of_step() override;

@@ -21,6 +21,11 @@ inline constexpr double kBoltzmann = 1.380649e-23;  // k [J/K]
 inline constexpr double kGasConstant = 8.314462618; // R [J/(mol K)]
 inline constexpr double kPi = 3.14159265358979323846;
 
+// The longest time step the law takes: beyond it its products overflow (the time scale of 22 um copper
+// spheres at 1050 C is 7e7 s). kStepRange says so in messages.
+inline constexpr double kLongestStep = 1e20;
+inline constexpr const char *kStepRange = "(0, 1e20] s";
+
 // The explicit (velocity-Verlet) dashpot is stable while c dt / m <= 2.
 inline constexpr double kExplicitStabilityLimit = 2.0;
 
@@ -190,6 +195,7 @@ std::string coefficientProblem(const Material &material, const Coefficients &c, 
 // attraction of Eq. (2a) never ends, so a long enough run pulls the centres together, where the contact
 // has no direction.
 inline bool overlapBeyondLaw(double overlap, double radius_i, double radius_j, bool wall) {
+  // (Also for a NaN overlap.)
   return !(overlap < (wall ? radius_i : std::min(radius_i, radius_j)));
 }
 

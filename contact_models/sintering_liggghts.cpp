@@ -64,18 +64,17 @@ FixPropertyGlobal *Parameters::findScalar(const ParameterSpec &spec, const char 
 }
 
 void Parameters::rejectOtherShape(const ParameterSpec &spec, const char *caller) {
-  const int ntypes = atom->ntypes;
   const bool scalar = spec.shape == Shape::Scalar;
-  for (const char *shape : {"scalar", "vector", "peratomtypepair"}) {
+  // Without a length (0, 0): a matrix smaller than the types is found too.
+  for (const char *shape : {"scalar", "vector", "matrix", "peratomtype", "peratomtypepair"}) {
     const bool expected = std::string(shape) == (scalar ? "scalar" : "peratomtypepair");
-    const int length = std::string(shape) == "scalar" ? 0 : std::string(shape) == "vector" ? 1 : ntypes;
-    if (!expected &&
-        modify->find_fix_property(spec.name, "property/global", shape, length, length, caller, false)) {
+    if (!expected && modify->find_fix_property(spec.name, "property/global", shape, 0, 0, caller, false)) {
       std::ostringstream out;
-      out << caller << ": property " << spec.name << " is given as a " << shape << ", but it is "
+      out << caller << ": property " << spec.name << " has another shape than "
           << (scalar ? "a scalar: 'fix ID all property/global "
                      : "per atom type pair: 'fix ID all property/global ")
-          << spec.name << (scalar ? " scalar VALUE'" : " peratomtypepair NTYPES V11 V12 ... VNN'");
+          << spec.name << (scalar ? " scalar VALUE'" : " peratomtypepair NTYPES V11 V12 ... VNN'")
+          << " (found as a " << shape << ")";
       error->all(FLERR, out.str().c_str());
     }
   }
@@ -129,6 +128,10 @@ void Parameters::connect(const char *caller, bool tangential) {
   if (temperature) {
     constant_temperature_ = temperature->compute_scalar();
     requireValid(error, kTemperature, constant_temperature_, caller);
+    // A constant temperature's coefficients are checked here, on every rank alike (refresh() then finds
+    // them made).
+    if (table_.setTemperature(constant_temperature_) && !table_.problem().empty())
+      error->all(FLERR, (std::string(caller) + ": " + table_.problem()).c_str());
   }
 
   FixPropertyGlobal *scaling = findScalar(kMassScaling, caller);
@@ -150,13 +153,11 @@ void Parameters::refresh() {
       stopOnThisRank(lmp, out.str());
     }
   }
-  // LIGGGHTS' timestep command takes any number; the law integrates forward only, and beyond 1e20 s (the
-  // time scale of 22 um copper spheres is 1e8 s) its products overflow.
-  constexpr double kLongestStep = 1e20;
+  // LIGGGHTS' timestep command takes any number; the law integrates forward only.
   if (!(update->dt > 0.0 && update->dt <= kLongestStep)) {
     std::ostringstream out;
     out << "sintering: timestep = " << update->dt << " s at step " << update_step_
-        << " is outside the accepted range (0, " << kLongestStep << "] s";
+        << " is outside the accepted range " << kStepRange;
     stopOnThisRank(lmp, out.str());
   }
   if (table_.setTemperature(temperature) && !table_.problem().empty())
@@ -204,9 +205,13 @@ void ModelState::checkSettingWords() const {
   // end of a fix wall/gran line a crash, of a pair_style line text of an earlier command) and take any
   // text for a number (atof): so the words of the command being read (pair_style or fix wall/gran, whose
   // model this is) are checked before they parse them.
+  // The settings come after the model words (the fix ID, group and style before them may be any names).
   const int narg = lmp_->input->narg;
   char **const arg = lmp_->input->arg;
-  for (int k = 0; k < narg; ++k) {
+  int first = 0;
+  while (first < narg && std::string(arg[first]) != "model")
+    ++first;
+  for (int k = first + 1; k < narg; ++k) {
     const std::string key = arg[k];
     const bool on_off = key == "implicitDashpot" || key == "stabilityCheck";
     if (!on_off && key != "maxOverlapChange")
@@ -280,7 +285,9 @@ void reportOverlapBeyondLaw(LAMMPS *lmp, const char *who, int atom_i, int atom_j
                             double radius) {
   std::ostringstream out;
   out << who << ": the overlap of the contact of " << contactName(atom_i, atom_j, wall)
-      << " is h = " << overlap << " m, as large as the radius " << radius
+      << " is h = " << overlap
+      << (std::isfinite(overlap) ? " m, as large as the radius " : " m, not finite, against the radius ")
+      << radius
       << " m of the smaller sphere: the attraction of Eq. (2a) never ends, so the law pulls the centres "
          "together (where the contact has no direction), far beyond the neck's equilibrium size; the run "
          "went on past the end of sintering, or the spheres were placed into each other";

@@ -206,11 +206,12 @@ void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i
                            double dashpot, double dt, double mobility, double mass_scaling,
                            double neck_ratio);
 
-// Stops the run when a contact's overlap would change in one step by more than `limit` times
-// max(h, kOverlapFloor R*), with the largest time step that would not.
 // Stops at a contact whose overlap reached the radius of its smaller sphere (overlapBeyondLaw).
 [[noreturn]] void reportOverlapBeyondLaw(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j,
                                          bool wall, double overlap, double radius);
+
+// Stops the run when a contact's overlap would change in one step by more than `limit` times
+// max(h, kOverlapFloor R*), with the largest time step that would not.
 
 void reportOverlapJump(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall,
                        double ratio, double limit, double overlap, double equivalent_radius, double dt);

@@ -181,7 +181,7 @@ file(WRITE ${OVERRIDES}/in.timestep_negative "units si\natom_style granular\nato
      "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
      "timestep -1\nrun 1\n")
 add_test(NAME refuse.timestep_negative COMMAND ${EXPECT} ${WORK}/refuse_timestep_negative
-         "timestep = -1 s at step 0 is outside the accepted range \\(0, 1e\\+20\\] s"
+         "timestep = -1 s at step 0 is outside the accepted range \\(0, 1e20\\] s"
          $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.timestep_negative -log none -echo none)
 set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
@@ -191,11 +191,11 @@ refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with at
 # had been ignored).
 file(WRITE ${OVERRIDES}/mass_scaling_shape.in
      "unfix sinterMassScaling\nfix sinterMassScaling2 all property/global massScaling peratomtypepair 1 1e12\n")
-refusal_test(mass_scaling_shape "property massScaling is given as a peratomtypepair, but it is a scalar"
+refusal_test(mass_scaling_shape "property massScaling has another shape than a scalar: 'fix ID all property/global massScaling scalar VALUE'"
              -var overrides ${OVERRIDES}/mass_scaling_shape.in)
 file(WRITE ${OVERRIDES}/dihedral_shape.in
      "unfix sinterDihedral\nfix sinterDihedral all property/global dihedralAngle scalar 146\n")
-refusal_test(dihedral_shape "property dihedralAngle is given as a scalar, but it is per atom type pair"
+refusal_test(dihedral_shape "property dihedralAngle has another shape than per atom type pair: .* \\(found as a scalar\\)"
              -var overrides ${OVERRIDES}/dihedral_shape.in)
 # Two fix sinter/adapt would both set the time step; one on a group other than all is refused too (the time
 # step is the whole system's). Both had been accepted.
@@ -205,11 +205,20 @@ refusal_test(two_adapt "a second fix sinter/adapt \\('adapt'\\) would set the ti
 file(WRITE ${OVERRIDES}/adapt_group.in "group first id 1\nfix adapt2 first sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\n")
 refusal_test(adapt_group "sinter/adapt .*must be applied to group all \\(the time step is the whole system's\\)"
              -var integrator quasistatic -var overrides ${OVERRIDES}/adapt_group.in)
-# fix sinter/adapt bounds the first step of a run too: the script's timestep 1e6 s becomes dtMax = 100 s
-# (it had been taken, and the solve stopped at once with atom 1 moving 0.16 radii).
+# fix sinter/adapt bounds the first step of a run too, before the set-up's force pass: the script's
+# timestep 1e6 s becomes dtMax (it had been taken: the solve stopped at once with atom 1 moving 0.16 radii,
+# and with nve/sphere the set-up's forces stopped the run). A timestep below dtMin gives the same run as one
+# at dtMin (its set-up forces had used the script's step: h jumped to 0.53 R* in the first step).
+set(ADAPT_CASE "-in ${CASES}/two_spheres/in.two_spheres -log none -echo none -var cases ${CASES} -var timestepping adaptive")
+string(JOIN " " TWO_SPHERES_TEXT ${TWO_SPHERES})
 add_test(NAME adapt.first_step_bounded
-         COMMAND bash -c "mkdir -p '${WORK}/adapt_first_step' && cd '${WORK}/adapt_first_step' && $<TARGET_FILE:liggghts-sinter> -in '${CASES}/two_spheres/in.two_spheres' -log none -echo none -var cases '${CASES}' -var out t.csv -var integrator quasistatic -var timestepping adaptive -var dt 1e6 -var dtMax 100 -var tend 1e4 > run.out 2>&1 && sed -n 2p t.csv | cut -d, -f1")
-set_tests_properties(adapt.first_step_bounded PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^100\n$")
+         COMMAND bash -c "mkdir -p '${WORK}/adapt_first_step' && cd '${WORK}/adapt_first_step' && for integrator in quasistatic implicit; do $<TARGET_FILE:liggghts-sinter> ${ADAPT_CASE} -var integrator $integrator -var dt 1e6 -var dtMax 0.5 -var tend 10 -var out t.csv > run.out 2>&1 && sed -n 2p t.csv | cut -d, -f1 || tail -3 run.out; done; for dt in 1e-4 0.5; do $<TARGET_FILE:liggghts-sinter> ${ADAPT_CASE} -var integrator implicit -var dt $dt -var dtMin 0.5 -var dtMax 0.5 -var tend 5 -var out t_$dt.csv > run_$dt.out 2>&1 || tail -3 run_$dt.out; done; cmp t_1e-4.csv t_0.5.csv && echo same")
+set_tests_properties(adapt.first_step_bounded PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^0.5\n0.5\nsame\n$")
+# A fix whose ID is a model keyword is not taken for one (the settings follow the model words).
+file(WRITE ${OVERRIDES}/keyword_as_fix_id.in
+     "fix maxOverlapChange all wall/gran model sintering tangential sintering primitive type 1 zplane -1e-3 maxOverlapChange 0.5\n")
+add_test(NAME run.keyword_as_fix_id COMMAND bash -c "mkdir -p '${WORK}/keyword_as_fix_id' && cd '${WORK}/keyword_as_fix_id' && $<TARGET_FILE:liggghts-sinter> ${TWO_SPHERES_TEXT} -var overrides ${OVERRIDES}/keyword_as_fix_id.in > run.out 2>&1; echo \"status $?\"")
+set_tests_properties(run.keyword_as_fix_id PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^status 0\n$")
 
 # 1000 spheres in contact, 100 steps: 1 vs 2 MPI ranks, the plugin, and restarts.
 add_executable(compare_dumps compare_dumps.cpp)
