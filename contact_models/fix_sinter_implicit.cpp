@@ -1,6 +1,9 @@
 #include "fix_sinter_implicit.h"
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -49,9 +52,16 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
         error->fix_error(FLERR, this,
                          ("tolerance = " + value + " is outside the accepted range (0, 1)").c_str());
     } else if (key == "maxIterations") {
-      settings_.maxIterations = force->inumeric(FLERR, arg[k + 1]);
-      if (settings_.maxIterations < 1)
-        error->fix_error(FLERR, this, ("maxIterations = " + value + " must be at least 1").c_str());
+      // Read whole (force->inumeric's atoi wrapped 1e10 around to a negative count).
+      char *end = nullptr;
+      errno = 0;
+      const long long count = std::strtoll(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || errno == ERANGE || count < 1 || count > INT_MAX)
+        error->fix_error(
+            FLERR, this,
+            ("maxIterations = " + value + " is not a whole number in [1, " + std::to_string(INT_MAX) + "]")
+                .c_str());
+      settings_.maxIterations = static_cast<int>(count);
     } else if (key == "preconditioner") {
       if (value == "mass")
         settings_.preconditioner = Preconditioner::Mass;
@@ -285,12 +295,15 @@ bool FixSinterImplicit::displacementTooLarge(double dt, bool may_retry) {
     return false;
   std::ostringstream out;
   out << "fix sinter/implicit: atom " << atom->tag[worst] << " would move by " << largest
-      << " radii in one step (dt = " << dt << " s), more than maxDisplacement = " << max_displacement_
+      << " radii in one step (dt = " << dt << " s"
+      << (retry_ ? ", after " + std::to_string(kMaxHalvings) + " halvings with 'retry yes'" : std::string())
+      << "), more than maxDisplacement = " << max_displacement_
       << ". Either the step is long for the sintering kinetics here (young necks grow fast;"
       << " fix sinter/adapt keeps the displacement per step bounded), or the contacts hardly resist this"
       << " motion (a nearly free mechanism, e.g. no-slip constraints that are almost degenerate with eta > 0"
       << " in a loose packing), so that its massless velocity is bounded only by the mass. Choose a smaller"
-      << " timestep or fix sinter/adapt (or 'retry yes'), a larger massScaling (densities scaled "
+      << " timestep or fix sinter/adapt" << (retry_ ? "" : " (or 'retry yes')")
+      << ", a larger massScaling (densities scaled "
          "accordingly),"
       << " or eta = 0";
   stopOnThisRank(lmp, out.str());

@@ -187,6 +187,13 @@ set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
+# maxIterations beyond an int is named with its range (LIGGGHTS' inumeric had wrapped it to a negative
+# count: "must be at least 1"); a step still too long after retry's 30 halvings says so, without
+# recommending 'retry yes'.
+refusal_test(max_iterations_overflow "maxIterations = 10000000000 is not a whole number in \\[1, 2147483647\\]"
+             -var integrator quasistatic -var cgMaxIterations 10000000000)
+refusal_test(retry_exhausted "would move by [0-9.e+-]+ radii in one step \\(dt = [0-9.e+-]+ s, after 30 halvings with 'retry yes'\\), more than maxDisplacement = 1e-300"
+             -var integrator quasistatic -var maxDisplacement 1e-300 -var retry yes)
 # A property of the wrong shape is named as such (it had been reported as missing; massScaling, optional,
 # had been ignored).
 file(WRITE ${OVERRIDES}/mass_scaling_shape.in
