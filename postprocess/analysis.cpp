@@ -610,8 +610,14 @@ void Analysis::gather(const Frame &frame) {
     std::vector<std::int64_t> ids;
     for (const std::uint32_t k : missing)
       ids.push_back(file_ids_[k]);
+    // Ids that are new in the frame too (renumbered particles) are named with them.
+    const std::string also_new = unknown.empty()
+                                     ? std::string()
+                                     : ", and " + std::to_string(unknown.size()) +
+                                           " ids are not in the first frame: " + list_ids(unknown);
     throw InputError(step_at(frame) + ": " + std::to_string(missing.size()) +
-                     " ids of the first frame are missing: " + list_ids(ids) + " (--intersect drops them)");
+                     " ids of the first frame are missing: " + list_ids(ids) + also_new +
+                     " (--intersect drops them)");
   }
   if (!unknown.empty())
     throw InputError(where(frame, first_unknown) + ": " + std::to_string(unknown.size()) +

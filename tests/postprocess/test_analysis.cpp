@@ -646,8 +646,10 @@ TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
   Frame renamed = first;
   renamed.source = "c.dump";
   renamed.id[4] = 99;
-  EXPECT_EQ(error_of([&] { analyse(strict, renamed); }),
-            "c.dump: step 0: 1 ids of the first frame are missing: 5 (--intersect drops them)");
+  EXPECT_EQ(
+      error_of([&] { analyse(strict, renamed); }),
+      "c.dump: step 0: 1 ids of the first frame are missing: 5, and 1 ids are not in the first frame: 99 "
+      "(--intersect drops them)");
   Frame duplicate = first;
   duplicate.id[4] = 1;
   EXPECT_EQ(error_of([&] { analyse(strict, duplicate); }), ": step 0: duplicate id 1");
@@ -698,7 +700,8 @@ TEST(Ids, SparseAndNegativeIdsAreMappedLikeDenseOnes) {
   Frame unknown = sparse_moved;
   unknown.id[0] = -20000000 + 5; // inside the range of the ids, not one of them
   EXPECT_EQ(error_of([&] { analyse(b, unknown); }),
-            ": step 1: 1 ids of the first frame are missing: 10000090 (--intersect drops them)");
+            ": step 1: 1 ids of the first frame are missing: 10000090, and 1 ids are not in the first frame: "
+            "-19999995 (--intersect drops them)");
 }
 
 TEST(Analysis, RejectsAnEmptyFirstFrameAndBoxVolumeWithoutBox) {
