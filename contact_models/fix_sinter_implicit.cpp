@@ -159,15 +159,12 @@ void FixSinterImplicit::gatherContacts() {
   const int *type = atom->type;
   forEachOverlappingPair(lmp, [&](int i, int j, const double *delta, double rsq, double radsum) {
     const double r = std::sqrt(rsq);
-    if (overlapBeyondLaw(radsum - r, radius[i], radius[j], false))
-      reportOverlapBeyondLaw(lmp, "fix sinter/implicit", atom->tag[i], atom->tag[j], false, radsum - r,
-                             std::min(radius[i], radius[j]));
+    requireOverlapWithinLaw(lmp, "fix sinter/implicit", i, j, radsum - r, radius[i], radius[j]);
     const double normal[3] = {delta[0] / r, delta[1] / r, delta[2] / r};
     addContact(i, j, type[j], normal, 0.5 * r, radsum - r, radius[j], tangential_, 1.0);
   });
   for (const WallContact &w : wall_contacts_) {
-    if (overlapBeyondLaw(w.overlap, radius[w.i], 0.0, true))
-      reportOverlapBeyondLaw(lmp, "fix sinter/implicit", atom->tag[w.i], 0, true, w.overlap, radius[w.i]);
+    requireOverlapWithinLaw(lmp, "fix sinter/implicit", w.i, -1, w.overlap, radius[w.i], 0.0);
     addContact(w.i, -1, w.wall_type, w.normal, w.lever, w.overlap, 0.0, w.tangential, w.area_ratio);
   }
 }

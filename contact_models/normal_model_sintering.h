@@ -40,10 +40,8 @@ public:
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
     const Coefficients &c = state_.parameters.at(sidata.itype, sidata.jtype);
-    if (overlapBeyondLaw(sidata.deltan, sidata.radi, sidata.radj, sidata.is_wall))
-      liggghts::reportOverlapBeyondLaw(
-          lmp, "sintering", atom->tag[sidata.i], sidata.is_wall ? 0 : atom->tag[sidata.j], sidata.is_wall,
-          sidata.deltan, sidata.is_wall ? sidata.radi : std::min(sidata.radi, sidata.radj));
+    liggghts::requireOverlapWithinLaw(lmp, "sintering", sidata.i, sidata.is_wall ? -1 : sidata.j,
+                                      sidata.deltan, sidata.radi, sidata.radj);
     const liggghts::ContactGeometry g =
         liggghts::contactGeometry(c, sidata.is_wall, sidata.radi, sidata.radj, sidata.deltan);
     const double dashpot = normalDashpot(c, g.neck_radius_squared);

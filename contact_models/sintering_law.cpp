@@ -67,9 +67,12 @@ bool CoefficientTable::setTemperature(double temperature) {
 
 std::string coefficientProblem(const Material &m, const Coefficients &c, double temperature) {
   const double delta_b = diffusionParameter(m, temperature);
+  const bool delta_b_usable = delta_b >= std::numeric_limits<double>::min() && std::isfinite(delta_b);
+  if (delta_b_usable && std::isfinite(c.tangentialViscosity) && std::isfinite(c.inverseTimeUnit))
+    return {};
   std::ostringstream out;
   out << "at T = " << temperature << " K ";
-  if (!(delta_b >= std::numeric_limits<double>::min() && std::isfinite(delta_b))) {
+  if (!delta_b_usable) {
     out << "the diffusion parameter Delta_b = Omega delta_b D_0b exp(-Q_b / (R T)) / (k T) of Eq. (2c) is "
         << delta_b << " m^5/(N s) (activationEnergy = " << m.activationEnergy
         << " J/mol, boundaryDiffusivity = " << m.boundaryDiffusivity
@@ -78,13 +81,10 @@ std::string coefficientProblem(const Material &m, const Coefficients &c, double 
            "energy or diffusivity nearer the material's";
     return out.str();
   }
-  if (!std::isfinite(c.tangentialViscosity) || !std::isfinite(c.inverseTimeUnit)) {
-    out << "tangentialViscosity = " << m.tangentialViscosity
-        << " and solidSurfaceEnergy = " << m.surfaceEnergy << " J/m^2 with Delta_b = " << delta_b
-        << " m^5/(N s) give dashpot or time-scale coefficients beyond the doubles (Eqs. 2a, 2b)";
-    return out.str();
-  }
-  return {};
+  out << "tangentialViscosity = " << m.tangentialViscosity << " and solidSurfaceEnergy = " << m.surfaceEnergy
+      << " J/m^2 with Delta_b = " << delta_b
+      << " m^5/(N s) give dashpot or time-scale coefficients beyond the doubles (Eqs. 2a, 2b)";
+  return out.str();
 }
 
 namespace exact {

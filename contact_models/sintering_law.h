@@ -191,12 +191,11 @@ private:
 // dashpots 1 / Delta_b would be infinite.
 std::string coefficientProblem(const Material &material, const Coefficients &c, double temperature);
 
-// True when a contact's overlap h reached the radius of its smaller sphere (of the sphere, at a wall): the
+// The overlap h a contact may reach: the radius of its smaller sphere (of the sphere, at a wall). The
 // attraction of Eq. (2a) never ends, so a long enough run pulls the centres together, where the contact
 // has no direction.
-inline bool overlapBeyondLaw(double overlap, double radius_i, double radius_j, bool wall) {
-  // (Also for a NaN overlap.)
-  return !(overlap < (wall ? radius_i : std::min(radius_i, radius_j)));
+inline double largestOverlap(double radius_i, double radius_j, bool wall) {
+  return wall ? radius_i : std::min(radius_i, radius_j);
 }
 
 // The exact quasi-static (massless) two-sphere solution: N = 0 gives

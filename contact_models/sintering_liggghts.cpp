@@ -281,13 +281,13 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
   stopOnThisRank(lmp, out.str());
 }
 
-void reportOverlapBeyondLaw(LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall, double overlap,
-                            double radius) {
+void reportOverlapBeyondLaw(LAMMPS *lmp, const char *who, int i, int j, double overlap, double largest) {
+  const int *tag = lmp->atom->tag;
   std::ostringstream out;
-  out << who << ": the overlap of the contact of " << contactName(atom_i, atom_j, wall)
+  out << who << ": the overlap of the contact of " << contactName(tag[i], j < 0 ? 0 : tag[j], j < 0)
       << " is h = " << overlap
       << (std::isfinite(overlap) ? " m, as large as the radius " : " m, not finite, against the radius ")
-      << radius
+      << largest
       << " m of the smaller sphere: the attraction of Eq. (2a) never ends, so the law pulls the centres "
          "together (where the contact has no direction), far beyond the neck's equilibrium size; the run "
          "went on past the end of sintering, or the spheres were placed into each other";

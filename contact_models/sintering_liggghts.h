@@ -206,13 +206,20 @@ void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i
                            double dashpot, double dt, double mobility, double mass_scaling,
                            double neck_ratio);
 
-// Stops at a contact whose overlap reached the radius of its smaller sphere (overlapBeyondLaw).
-[[noreturn]] void reportOverlapBeyondLaw(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j,
-                                         bool wall, double overlap, double radius);
+// Stops at the contact of local atoms i and j (j < 0: a wall) whose overlap reached `largest`.
+[[noreturn]] void reportOverlapBeyondLaw(LAMMPS_NS::LAMMPS *lmp, const char *who, int i, int j,
+                                         double overlap, double largest);
+// Stops when the overlap of the contact of local atoms i and j (j < 0: a wall), of radii radius_i and
+// radius_j, is not below largestOverlap (also when it is NaN).
+inline void requireOverlapWithinLaw(LAMMPS_NS::LAMMPS *lmp, const char *who, int i, int j, double overlap,
+                                    double radius_i, double radius_j) {
+  const double largest = largestOverlap(radius_i, radius_j, j < 0);
+  if (!(overlap < largest))
+    reportOverlapBeyondLaw(lmp, who, i, j, overlap, largest);
+}
 
 // Stops the run when a contact's overlap would change in one step by more than `limit` times
 // max(h, kOverlapFloor R*), with the largest time step that would not.
-
 void reportOverlapJump(LAMMPS_NS::LAMMPS *lmp, const char *who, int atom_i, int atom_j, bool wall,
                        double ratio, double limit, double overlap, double equivalent_radius, double dt);
 

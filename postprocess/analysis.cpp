@@ -141,13 +141,17 @@ const Box *periodic_box(const std::optional<Box> &box) {
 }
 const Box *periodic_box(const Frame &frame) { return periodic_box(frame.box); }
 
-// The periodic axes of a box ("x, z"), or "no axis" for none or no box.
-std::string periodic_axes(const std::optional<Box> &box) {
-  std::string axes;
+// Along which axes a box is periodic (none without a box).
+std::array<bool, 3> periodic_axes(const std::optional<Box> &box) {
+  return box ? box->periodic : std::array<bool, 3>{};
+}
+// Those axes as text ("x, z"), or "no axis".
+std::string axes_text(const std::array<bool, 3> &axes) {
+  std::string text;
   for (int d = 0; d < 3; ++d)
-    if (box && box->periodic[d])
-      axes += std::string(axes.empty() ? "" : ", ") + "xyz"[d];
-  return axes.empty() ? "no axis" : axes;
+    if (axes[d])
+      text += std::string(text.empty() ? "" : ", ") + "xyz"[d];
+  return text.empty() ? "no axis" : text;
 }
 
 // The line of row `row` of a text dump's frame; empty for frames without lines (VTK files).
@@ -605,23 +609,21 @@ void Analysis::gather(const Frame &frame) {
   radius_ = gr_.data();
   if (options_.intersect)
     return;
+  // Missing ids, then new ones (both for renumbered particles); new ones alone name the line of the first.
+  std::string wrong;
   if (!missing.empty()) {
     std::sort(missing.begin(), missing.end()); // named in the first frame's order
     std::vector<std::int64_t> ids;
     for (const std::uint32_t k : missing)
       ids.push_back(file_ids_[k]);
-    // Ids that are new in the frame too (renumbered particles) are named with them.
-    const std::string also_new = unknown.empty()
-                                     ? std::string()
-                                     : ", and " + std::to_string(unknown.size()) +
-                                           " ids are not in the first frame: " + list_ids(unknown);
-    throw InputError(step_at(frame) + ": " + std::to_string(missing.size()) +
-                     " ids of the first frame are missing: " + list_ids(ids) + also_new +
-                     " (--intersect drops them)");
+    wrong = std::to_string(missing.size()) + " ids of the first frame are missing: " + list_ids(ids);
   }
   if (!unknown.empty())
-    throw InputError(where(frame, first_unknown) + ": " + std::to_string(unknown.size()) +
-                     " ids are not in the first frame: " + list_ids(unknown) + " (--intersect drops them)");
+    wrong += (wrong.empty() ? "" : ", and ") + std::to_string(unknown.size()) +
+             " ids are not in the first frame: " + list_ids(unknown);
+  if (!wrong.empty())
+    throw InputError((missing.empty() ? where(frame, first_unknown) : step_at(frame)) + ": " + wrong +
+                     " (--intersect drops them)");
 }
 
 // A list of the pairs closer than `reach` at the positions `then` is a Verlet list: it holds every pair
@@ -732,8 +734,8 @@ FrameMetrics Analysis::analyse_frame(const Frame &frame, bool first, ParticleFie
       // Wrapped positions are unwrapped, and distances taken, along the first frame's periodic axes.
       if (periodic_axes(frame.box) != periodic_axes(reference_.box))
         throw InputError(step_at(frame, frame.step_line) + ": the box is periodic along " +
-                         periodic_axes(frame.box) + ", in the first frame along " +
-                         periodic_axes(reference_.box) + ": the boundary flags must not change");
+                         axes_text(periodic_axes(frame.box)) + ", in the first frame along " +
+                         axes_text(periodic_axes(reference_.box)) + ": the boundary flags must not change");
       gather(frame);
     }
   }

@@ -48,6 +48,11 @@ endforeach()
 
 # Command-line behaviour: CSV layout, defaults, error messages and exit status.
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# A test of a bash script whose output must match `pass_regex`.
+function(shell_test name script pass_regex)
+  add_test(NAME postprocess.${name} COMMAND bash -c "${script}")
+  set_tests_properties(postprocess.${name} PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION "${pass_regex}")
+endfunction()
 set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${out})
@@ -66,9 +71,7 @@ cli_test(help "--help" "-DSTDOUT=box +volume of the simulation box.*--volume MET
 # A gzip file whose size field (its last 4 bytes) claims 2 GB of text for 3 lines: the size beyond what
 # deflate can expand its bytes to is not allocated (within 400 MB of address space the claim had ended
 # in "out of memory"); zlib's stream then finds the damage.
-add_test(NAME postprocess.cli_gzip_size_field_damaged
-         COMMAND bash -c "gzip -c '${corpus}/simple.dump' | head -c -4 > '${out}/size_field.dump.gz' && printf '\\360\\377\\377\\177' >> '${out}/size_field.dump.gz' && ulimit -v 400000 && $<TARGET_FILE:sinter-post> '${out}/size_field.dump.gz'; echo \"status $?\"")
-set_tests_properties(postprocess.cli_gzip_size_field_damaged PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+shell_test(cli_gzip_size_field_damaged "gzip -c '${corpus}/simple.dump' | head -c -4 > '${out}/size_field.dump.gz' && printf '\\360\\377\\377\\177' >> '${out}/size_field.dump.gz' && ulimit -v 400000 && $<TARGET_FILE:sinter-post> '${out}/size_field.dump.gz'; echo \"status $?\""
   "^[^\n]*size_field.dump.gz:1: corrupt compressed data \\(incorrect length check\\): the text is lost from this line on: ''\nstatus 1\n$")
 # An empty file inside a series stops the run naming it (it had been passed over); more atom lines than
 # NUMBER OF ATOMS announced, and a second NUMBER OF ATOMS or BOX BOUNDS in a frame, are named as such;
@@ -154,16 +157,12 @@ cli_test(vtk_in_and_out "${data}/liggghts_periodic_0.vtp|${data}/liggghts_period
 # A .vtp that cannot be written (written while the next frame is analysed) stops the run naming it and
 # VTK's reason, also when only its writes fail (a full disk, here /dev/full); VTK's writer had returned
 # success, so the run had ended with status 0.
-add_test(NAME postprocess.cli_vtk_cannot_write
-         COMMAND bash -c "rm -rf '${out}/blocked_vtk' && mkdir -p '${out}/blocked_vtk/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --vtk '${out}/blocked_vtk'; echo \"status $?\"; rm -rf '${out}/full_vtk' && mkdir '${out}/full_vtk' && ln -s /dev/full '${out}/full_vtk/sinter_0.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --vtk '${out}/full_vtk'; echo \"status $?\"")
-set_tests_properties(postprocess.cli_vtk_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+shell_test(cli_vtk_cannot_write "rm -rf '${out}/blocked_vtk' && mkdir -p '${out}/blocked_vtk/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --vtk '${out}/blocked_vtk'; echo \"status $?\"; rm -rf '${out}/full_vtk' && mkdir '${out}/full_vtk' && ln -s /dev/full '${out}/full_vtk/sinter_0.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --vtk '${out}/full_vtk'; echo \"status $?\""
   "^[^\n]*blocked_vtk/sinter_10.vtp: cannot write: Error opening output file [^\n]*; Error code \"Is a directory\"\nstatus 1\n[^\n]*full_vtk/sinter_0.vtp: cannot write: No space left on device\nstatus 1\n$")
 
 # The .vtp of step 10 cannot be written, and the next file's frame (step 20) has a duplicate id: the write
 # error comes first, as its frame does (the file was being written while the next frame was read).
-add_test(NAME postprocess.cli_vtk_write_error_first
-         COMMAND bash -c "rm -rf '${out}/blocked_first' && mkdir -p '${out}/blocked_first/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/blocked_first'; echo \"status $?\"")
-set_tests_properties(postprocess.cli_vtk_write_error_first PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+shell_test(cli_vtk_write_error_first "rm -rf '${out}/blocked_first' && mkdir -p '${out}/blocked_first/sinter_10.vtp' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/blocked_first'; echo \"status $?\""
   "^[^\n]*blocked_first/sinter_10.vtp: cannot write: Error opening output file [^\n]*\nstatus 1\n$")
 
 # The progress line appears only on a terminal: `script` runs sinter-post on a pseudo-terminal.
@@ -184,10 +183,8 @@ endif()
 
 # Memory running out (here under a 1.5 GB address-space limit: the 4.5e8 pairs of 30 000 particles within
 # a cutoff of 1000 radii take 1.8 GB) is a message naming what takes it, not a crash.
-add_test(NAME postprocess.out_of_memory
-         COMMAND bash -c "$<TARGET_FILE:sinter-post-gen> 30000 1 '${out}/oom.dump' 1 random > /dev/null && ulimit -v 1500000 && $<TARGET_FILE:sinter-post> '${out}/oom.dump' --cutoff 1000 --csv /dev/null; echo \"status $?\"")
-set_tests_properties(postprocess.out_of_memory PROPERTIES LABELS postprocess
-                     PASS_REGULAR_EXPRESSION "sinter-post: out of memory: the frames and their neighbour pairs need more than there is \\(a smaller --cutoff finds fewer pairs\\)\nstatus 1")
+shell_test(out_of_memory "$<TARGET_FILE:sinter-post-gen> 30000 1 '${out}/oom.dump' 1 random > /dev/null && ulimit -v 1500000 && $<TARGET_FILE:sinter-post> '${out}/oom.dump' --cutoff 1000 --csv /dev/null; echo \"status $?\""
+  "sinter-post: out of memory: the frames and their neighbour pairs need more than there is \\(a smaller --cutoff finds fewer pairs\\)\nstatus 1")
 
 # An output that would overwrite a DUMP file (read from its memory mapping) or the other output is refused
 # before anything is written; the dump is left as it was. (Found by adversarial testing: a Bus error and
@@ -205,25 +202,19 @@ cli_test(csv_over_vtk_output "${corpus}/simple.dump|--vtk|${out}/own_vtk|--csv|$
 
 # A named pipe is opened once (a second open lost what the writer had written, or waited for a writer
 # that had gone: 1 run in 6 hung); five runs, each with its writer.
-add_test(NAME postprocess.named_pipe
-         COMMAND bash -c "cd '${out}' && for k in 1 2 3 4 5; do rm -f pipe && mkfifo pipe && { cat '${corpus}/simple.dump' > pipe & } && timeout 20 $<TARGET_FILE:sinter-post> pipe --csv pipe.csv && grep -q '^10,,3,' pipe.csv || exit 1; done; rm -f pipe; echo ok")
-set_tests_properties(postprocess.named_pipe PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION "ok\n")
+shell_test(named_pipe "cd '${out}' && for k in 1 2 3 4 5; do rm -f pipe && mkfifo pipe && { cat '${corpus}/simple.dump' > pipe & } && timeout 20 $<TARGET_FILE:sinter-post> pipe --csv pipe.csv && grep -q '^10,,3,' pipe.csv || exit 1; done; rm -f pipe; echo ok"
+  "ok\n")
 
 # A full standard output is named as such (the message had an empty name).
-add_test(NAME postprocess.cli_full_stdout COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\"")
-set_tests_properties(postprocess.cli_full_stdout PROPERTIES LABELS postprocess
-                     PASS_REGULAR_EXPRESSION "^standard output: cannot write: No space left on device\nstatus 1\n$")
+shell_test(cli_full_stdout "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\""
+  "^standard output: cannot write: No space left on device\nstatus 1\n$")
 # A --csv that cannot be written names the option and the reason, also when the rows fill the stream's
 # buffer before the end (400 frames: the reason had been lost, and every frame still analysed); --csv naming the --vtk directory is a
 # clash of the options (status 2), and an earlier run's sinter.pvd in the --vtk directory is removed
 # first, so that a run stopping early leaves no collection of that run's frames.
-add_test(NAME postprocess.cli_csv_cannot_write
-         COMMAND bash -c "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post-gen> 30 400 '${out}/many_frames.dump' > /dev/null && $<TARGET_FILE:sinter-post> '${out}/many_frames.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}'; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}' --vtk '${out}'; echo \"status $?\"")
-set_tests_properties(postprocess.cli_csv_cannot_write PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+shell_test(cli_csv_cannot_write "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post-gen> 30 400 '${out}/many_frames.dump' > /dev/null && $<TARGET_FILE:sinter-post> '${out}/many_frames.dump' --csv /dev/full; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}'; echo \"status $?\"; $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' --csv '${out}' --vtk '${out}'; echo \"status $?\""
   "^--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv [^\n]*/cli: cannot write: Is a directory\nstatus 1\n--csv: '[^\n]*/cli' is the directory that --vtk '[^\n]*/cli' writes into\nRun with --help for more information.\nstatus 2\n$")
-add_test(NAME postprocess.cli_vtk_old_collection_removed
-         COMMAND bash -c "rm -rf '${out}/old_pvd' && mkdir -p '${out}/old_pvd' && echo old > '${out}/old_pvd/sinter.pvd' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/old_pvd' 2> /dev/null; echo \"status $?\"; ls '${out}/old_pvd'")
-set_tests_properties(postprocess.cli_vtk_old_collection_removed PROPERTIES LABELS postprocess PASS_REGULAR_EXPRESSION
+shell_test(cli_vtk_old_collection_removed "rm -rf '${out}/old_pvd' && mkdir -p '${out}/old_pvd' && echo old > '${out}/old_pvd/sinter.pvd' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/old_pvd' 2> /dev/null; echo \"status $?\"; ls '${out}/old_pvd'"
   "^status 1\nsinter_0.vtp\nsinter_10.vtp\n$")
 
 # A time step * --dt beyond the doubles is an error naming both (it was an empty time field).
