@@ -25,41 +25,122 @@ namespace {
 
 constexpr std::size_t kChunk = std::size_t{1} << 22;
 
-class GzFileSource final : public ByteSource {
+bool starts_gzip(std::string_view bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+// The open file `fd` (which it closes) read through a buffer: its bytes as they are, or, when it starts
+// with the gzip magic bytes, the text of its gzip members one after the other (as `cat a.gz b.gz` joins
+// them). Bytes after the last member that start no member are an error, not passed over as zlib's gzread
+// does: they may be text appended to the file.
+class StreamSource final : public ByteSource {
 public:
-  // Reads the open file `fd` (which it closes), gzip or plain.
-  GzFileSource(const std::string &path, int fd)
-      : zlib_name_("<fd:" + std::to_string(fd) + ">"), file_(gzdopen(fd, "rb")) {
-    if (file_ == nullptr) {
-      const int error = errno;
-      ::close(fd);
-      throw InputError(path + ": cannot open: " + std::strerror(error));
-    }
-    gzbuffer(file_, 1 << 20);
+  explicit StreamSource(int fd) : fd_(fd), input_(std::size_t{1} << 20) { stream_.next_in = input_.data(); }
+  ~StreamSource() override {
+    if (mode_ == Mode::gzip)
+      inflateEnd(&stream_);
+    ::close(fd_);
   }
-  ~GzFileSource() override { gzclose(file_); }
-  GzFileSource(const GzFileSource &) = delete;
-  GzFileSource &operator=(const GzFileSource &) = delete;
+  StreamSource(const StreamSource &) = delete;
+  StreamSource &operator=(const StreamSource &) = delete;
 
   std::size_t read(char *buffer, std::size_t size) override {
-    const int n = gzread(file_, buffer, static_cast<unsigned>(std::min<std::size_t>(size, INT_MAX)));
-    int code = Z_OK;
-    const char *message = gzerror(file_, &code);
-    // A truncated gzip stream is a soft error for zlib (Z_BUF_ERROR, then reads of 0 bytes): caught here,
-    // it is named as what it is, not as a file whose last line has no newline.
-    if (n < 0 || (n == 0 && code == Z_BUF_ERROR)) {
-      std::string_view what = code == Z_ERRNO ? std::strerror(errno) : message;
-      if (what.substr(0, zlib_name_.size() + 2) == zlib_name_ + ": ") // zlib's name for the descriptor
-        what.remove_prefix(zlib_name_.size() + 2);
-      // Corrupt data (a wrong checksum, a bad block): zlib drops the whole read, so no line is to blame.
-      throw ReadError(std::string(what), code != Z_DATA_ERROR);
+    if (mode_ == Mode::unknown)
+      start();
+    if (mode_ == Mode::plain)
+      return read_plain(buffer, size);
+    for (;;) {
+      if (member_ended_ && !next_member())
+        return 0;
+      if (stream_.avail_in == 0)
+        refill();
+      stream_.next_out = reinterpret_cast<Bytef *>(buffer);
+      stream_.avail_out = static_cast<uInt>(std::min<std::size_t>(size, UINT_MAX));
+      const int code = inflate(&stream_, Z_NO_FLUSH);
+      const std::size_t produced = std::min<std::size_t>(size, UINT_MAX) - stream_.avail_out;
+      if (code == Z_STREAM_END)
+        member_ended_ = true;
+      else if (code == Z_DATA_ERROR || code == Z_NEED_DICT) // this read's text is dropped with it
+        throw ReadError(stream_.msg != nullptr ? stream_.msg : "invalid gzip data", false);
+      else if (code == Z_MEM_ERROR)
+        throw ReadError("out of memory");
+      else if (produced == 0 && stream_.avail_in == 0 && at_end_)
+        throw ReadError("unexpected end of file"); // a member cut short
+      if (produced > 0)
+        return produced;
     }
-    return static_cast<std::size_t>(n);
   }
 
 private:
-  std::string zlib_name_; // zlib starts its messages with it
-  gzFile file_;
+  enum class Mode { unknown, plain, gzip };
+
+  // Reads until two bytes are buffered (or the file ends) and picks the mode from them.
+  void start() {
+    while (stream_.avail_in < 2 && !at_end_)
+      refill();
+    if (!starts_gzip(pending())) {
+      mode_ = Mode::plain;
+      return;
+    }
+    if (inflateInit2(&stream_, 16 + MAX_WBITS) != Z_OK) // gzip members only
+      throw ReadError("out of memory");
+    // (inflateInit2 leaves the buffered input alone.)
+    mode_ = Mode::gzip;
+  }
+
+  std::string_view pending() const {
+    return std::string_view(reinterpret_cast<const char *>(stream_.next_in), stream_.avail_in);
+  }
+
+  // Moves the unread input to the front of the buffer and reads more behind it.
+  void refill() {
+    std::memmove(input_.data(), stream_.next_in, stream_.avail_in);
+    stream_.next_in = reinterpret_cast<Bytef *>(input_.data());
+    ssize_t n = 0;
+    do
+      n = ::read(fd_, input_.data() + stream_.avail_in, input_.size() - stream_.avail_in);
+    while (n < 0 && errno == EINTR);
+    if (n < 0)
+      throw ReadError(std::strerror(errno));
+    at_end_ = n == 0;
+    offset_ += static_cast<std::size_t>(n);
+    stream_.avail_in += static_cast<uInt>(n);
+  }
+
+  std::size_t read_plain(char *buffer, std::size_t size) {
+    if (stream_.avail_in == 0 && !at_end_)
+      refill();
+    const std::size_t n = std::min<std::size_t>(size, stream_.avail_in);
+    std::memcpy(buffer, stream_.next_in, n);
+    stream_.next_in += n;
+    stream_.avail_in -= static_cast<uInt>(n);
+    return n;
+  }
+
+  // After a member: false at the end of the file; true, with the inflater reset, when another member
+  // follows; ReadError for anything else.
+  bool next_member() {
+    while (stream_.avail_in < 2 && !at_end_)
+      refill();
+    if (stream_.avail_in == 0)
+      return false;
+    if (!starts_gzip(pending()))
+      throw ReadError("the gzip data end at byte " + std::to_string(offset_ - stream_.avail_in) +
+                      " of the file, and the bytes after them are not gzip data (text appended to a "
+                      "compressed file?)");
+    inflateReset(&stream_);
+    member_ended_ = false;
+    return true;
+  }
+
+  int fd_;
+  std::vector<unsigned char> input_;
+  z_stream stream_{};
+  Mode mode_ = Mode::unknown;
+  bool at_end_ = false;       // the file has no more bytes to read
+  bool member_ended_ = false; // the inflater reached the end of a member
+  std::size_t offset_ = 0;    // bytes read from the file
 };
 
 // A plain regular file, mapped into memory.
@@ -199,9 +280,7 @@ std::unique_ptr<ByteSource> map_plain_file(int fd) {
     if (map != MAP_FAILED) {
       auto mapped = std::make_unique<MappedFileSource>(map, size);
       const std::string_view bytes = *mapped->contents();
-      const bool gzip = bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
-                        static_cast<unsigned char>(bytes[1]) == 0x8b;
-      source = gzip ? inflate_whole(bytes) : std::move(mapped);
+      source = starts_gzip(bytes) ? inflate_whole(bytes) : std::move(mapped);
     }
   }
   return source;
@@ -237,7 +316,7 @@ std::unique_ptr<ByteSource> open_file(const std::string &path) {
     ::close(fd);
     return mapped;
   }
-  return std::make_unique<GzFileSource>(path, fd);
+  return std::make_unique<StreamSource>(fd);
 }
 
 std::unique_ptr<ByteSource> memory_source(std::string_view bytes, bool streamed) {

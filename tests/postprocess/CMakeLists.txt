@@ -205,6 +205,11 @@ cli_test(csv_over_vtk_output "${corpus}/simple.dump|--vtk|${out}/own_vtk|--csv|$
 shell_test(named_pipe "cd '${out}' && for k in 1 2 3 4 5; do rm -f pipe && mkfifo pipe && { cat '${corpus}/simple.dump' > pipe & } && timeout 20 $<TARGET_FILE:sinter-post> pipe --csv pipe.csv && grep -q '^10,,3,' pipe.csv || exit 1; done; rm -f pipe; echo ok"
   "ok\n")
 
+# gzip through a pipe (zlib's stream, not the mapped file): two members, one per frame, give both frames;
+# text after the members is an error, not passed over.
+shell_test(gzip_members_through_pipe "{ head -n 12 '${corpus}/simple.dump' | gzip -c; tail -n +13 '${corpus}/simple.dump' | gzip -c; } | $<TARGET_FILE:sinter-post> /dev/stdin --csv - | cut -d, -f1-3; { gzip -c '${corpus}/simple.dump'; echo ITEM: TIMESTEP; } | $<TARGET_FILE:sinter-post> /dev/stdin > /dev/null; echo \"status $?\""
+  "^step,time,n\n0,,3\n10,,3\n/dev/stdin:25: read error: the gzip data end at byte [0-9]+ of the file, and the bytes after them are not gzip data \\(text appended to a compressed file\\?\\): ''\nstatus 1\n$")
+
 # A full standard output is named as such (the message had an empty name).
 shell_test(cli_full_stdout "$<TARGET_FILE:sinter-post> '${corpus}/simple.dump' > /dev/full; echo \"status $?\""
   "^standard output: cannot write: No space left on device\nstatus 1\n$")

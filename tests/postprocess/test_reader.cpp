@@ -537,6 +537,24 @@ TEST(TextReader, ReadsGzipAndPlainFilesAlike) {
   ASSERT_EQ(members.size(), 2u);
   for (int k = 0; k < 2; ++k)
     expect_same_particles(plain[k], members[k], 0);
+  // Bytes after the last member that start no member (text appended to the compressed file) are an
+  // error naming where the gzip data end, not passed over: after one member and after two.
+  const std::string one_member = read_file(dir / "a.dump.gz");
+  const std::string appended = "ITEM: TIMESTEP\n20\n";
+  write_file(dir / "appended.dump.gz", one_member + appended);
+  write_file(dir / "appended2.dump.gz", read_file(dir / "two.dump.gz") + appended);
+  const std::string members_end = std::to_string(read_file(dir / "two.dump.gz").size());
+  const std::string lines = std::to_string(std::count(text.begin(), text.end(), '\n') + 1);
+  for (const auto &[name, end] : {std::pair{"appended.dump.gz", std::to_string(one_member.size())},
+                                  std::pair{"appended2.dump.gz", members_end}})
+    EXPECT_EQ(error_of([&] { read_text_file(dir / name); }),
+              (dir / name).string() + ":" + lines + ": read error: the gzip data end at byte " + end +
+                  " of the file, and the bytes after them are not gzip data (text appended to a "
+                  "compressed file?): ''");
+  // A second member cut short after its magic bytes is a stream cut short.
+  write_file(dir / "magic.dump.gz", one_member + "\x1f\x8b");
+  EXPECT_EQ(error_of([&] { read_text_file(dir / "magic.dump.gz"); }),
+            (dir / "magic.dump.gz").string() + ":" + lines + ": read error: unexpected end of file: ''");
   // A wrong checksum: not inflated whole, and zlib's stream reports it.
   std::string corrupt = read_file(dir / "a.dump.gz");
   corrupt[corrupt.size() - 8] = static_cast<char>(corrupt[corrupt.size() - 8] ^ 1);
