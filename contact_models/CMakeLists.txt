@@ -21,7 +21,8 @@ target_compile_definitions(liggghts_api INTERFACE LAMMPS_VTK LAMMPS_JPEG LAMMPS_
 target_compile_options(liggghts_api INTERFACE -Wno-register)
 target_link_libraries(liggghts_api INTERFACE ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 
-set(SINTER_ADAPTER_SOURCES sintering_liggghts.cpp fix_sinter_implicit.cpp fix_sinter_adapt.cpp register_sintering.cpp)
+set(SINTER_ADAPTER_SOURCES sintering_liggghts.cpp fix_sinter_implicit.cpp fix_sinter_adapt.cpp register_sintering.cpp
+                           mpi_abort_flush.cpp)
 
 add_executable(liggghts-sinter liggghts_sinter_main.cpp ${SINTER_ADAPTER_SOURCES})
 target_link_libraries(liggghts-sinter PRIVATE sintering_law liggghts_api)

@@ -120,6 +120,18 @@ add_test(NAME refuse.logged_implicit_moving_wall COMMAND ${EXPECT_LOGGED} ${WORK
          "ERROR on proc 0: fix sinter/implicit: the wall touching atom 1 moves"
          $<TARGET_FILE:liggghts-sinter> ${SPHERE_WALL} -var wall moving)
 set_tests_properties(refuse.logged_explicit_below_limit refuse.logged_implicit_moving_wall PROPERTIES LABELS liggghts)
+# LIGGGHTS' own stops on one rank (error->one, e.g. a missing input script) end in MPI_Abort, which had
+# dropped the message still buffered for a redirected standard output: liggghts-sinter and the plugin
+# flush every stream first (contact_models/mpi_abort_flush.cpp). LIGGGHTS writes these to the screen only.
+file(WRITE ${OVERRIDES}/missing_include.in "print 'before the stop'\ninclude ${WORK}/no_such_file.in\n")
+function(liggghts_stop_test name runner)
+  add_test(NAME refuse.liggghts_stop_kept_${name}
+           COMMAND bash -c "${runner} -in ${OVERRIDES}/missing_include.in -log none > '${WORK}/missing_include_${name}.out' 2>&1; echo \"status $?\"; grep -E '^(before the stop|ERROR on proc 0: Cannot open input script)' '${WORK}/missing_include_${name}.out'")
+  set_tests_properties(refuse.liggghts_stop_kept_${name} PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION
+                       "^status 1\nbefore the stop\nERROR on proc 0: Cannot open input script [^\n]*no_such_file.in")
+endfunction()
+liggghts_stop_test(liggghts_sinter "$<TARGET_FILE:liggghts-sinter>")
+liggghts_stop_test(plugin "env LD_PRELOAD=$<TARGET_FILE:liggghts_sintering> liggghts")
 add_test(NAME refuse.implicit_displacement_without_retry COMMAND ${EXPECT} ${WORK}/refuse_displacement_without_retry
          "fix sinter/implicit: atom 1 would move by 0.0705005 radii in one step \\(dt = 300 s\\), more than maxDisplacement = 0.05"
          $<TARGET_FILE:liggghts-sinter> -in ${CASES}/two_spheres/in.two_spheres -log none -echo none -var cases ${CASES}
