@@ -303,7 +303,13 @@ void reportOverlapJump(LAMMPS *lmp, const char *who, int atom_i, int atom_j, boo
       << " s), more than maxOverlapChange = " << limit
       << ": the time step jumps over the neck kinetics (a new contact, or too small a mass). Choose timestep "
          "<= "
-      << dt * limit / ratio << " s, fix sinter/adapt for an adaptive time step, or a larger massScaling";
+      << dt * limit / ratio << " s";
+  // fix sinter/adapt bounds the step by the neck change and the displacement, not by this check.
+  if (lmp->modify->n_fixes_style_strict("sinter/adapt") > 0)
+    out << " (fix sinter/adapt: a smaller dtMin, dtMax or neckChange)";
+  else
+    out << ", fix sinter/adapt for an adaptive time step";
+  out << ", or a larger massScaling";
   stopOnThisRank(lmp, out.str());
 }
 

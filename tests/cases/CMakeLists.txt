@@ -19,3 +19,8 @@ add_test(NAME cases_ranks_system1
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ranks_case.sh $<TARGET_FILE:liggghts-sinter>
           ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/ranks_system1 ${_post})
 set_tests_properties(cases_ranks_system1 PROPERTIES LABELS cases TIMEOUT 300 PROCESSORS 2)
+# Bad settings of the case files stop before the packing, with messages naming them.
+add_test(NAME cases_refuse_settings
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refuse_settings.sh $<TARGET_FILE:liggghts-sinter> ${PROJECT_SOURCE_DIR}/cases
+          ${CMAKE_CURRENT_BINARY_DIR}/refuse_settings)
+set_tests_properties(cases_refuse_settings PROPERTIES LABELS cases TIMEOUT 120)

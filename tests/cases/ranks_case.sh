@@ -16,14 +16,14 @@ common=(-in "$cases/system1/in.system1" -var cases "$cases" -var natoms 150 -var
 stdbuf -oL "$liggghts" "${common[@]}" -var stage pack -var out "$work/pack" -log "$work/pack.log" \
   > "$work/pack.screen" 2>&1 || { tail -20 "$work/pack.screen"; fail "packing failed"; }
 
-# same CSV_A CSV_B TOLERANCE COLUMN...: every row's named columns agree to TOLERANCE relative.
+# same CSV_A CSV_B TOLERANCE COLUMN...: every row's named columns agree to TOLERANCE relative (to 1e-5 at least).
 same() {
   awk -F, -v tol="$3" -v cols="$4" '
     FNR == 1 { for (k = 1; k <= NF; ++k) index_of[$k] = k; next }
     NR == FNR { a[FNR] = $0; rows_a++; next }
     { rows++; split(a[FNR], x, ","); n = split(cols, names, " ")
       for (c = 1; c <= n; ++c) { k = index_of[names[c]]; d = x[k] - $k; if (d < 0) d = -d
-        s = (x[k] < 0 ? -x[k] : x[k]); if (s < 1e-12) s = 1e-12
+        s = (x[k] < 0 ? -x[k] : x[k]); if (s < 1e-5) s = 1e-5 # (step 0: densification ~1e-14, round-off)
         if (d / s > worst) worst = d / s } }
     END { printf "%d and %d rows, largest relative difference %.3g (tolerance %g)\n", rows_a, rows, worst, tol
           exit !(rows > 2 && rows == rows_a && worst <= tol) }' "$1" "$2"

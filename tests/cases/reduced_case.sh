@@ -30,6 +30,25 @@ awk -F, 'NR > 1 { if (NR > 2 && $3 < last - 1e-12) { print "densification decrea
 grep -q '^steps=' "$work/run/summary.txt" || fail "no sintering summary"
 ls "$work"/run/vtk/sinter_0.vtk > /dev/null || fail "no VTK dump"
 
+# the CSV starts at step 0, and the CSV and the dump end at the run's last step
+steps=$(value "$work/run/summary.txt" steps)
+last_dump=$(awk '/^ITEM: TIMESTEP/ { getline; step = $1 } END { print step }' "$work/run/sinter.dump")
+[[ $(sed -n 2p "$csv" | cut -d, -f1) == 0 && $(tail -n 1 "$csv" | cut -d, -f1) == "$steps" && $last_dump == "$steps" ]] ||
+  fail "densification.csv ($(sed -n 2p "$csv" | cut -d, -f1) .. $(tail -n 1 "$csv" | cut -d, -f1)) or the dump (last $last_dump) do not span steps 0 .. $steps"
+# maxSteps ends the run at that step, also between two checks, with the last state in both dumps; a rerun
+# into the same out replaces the earlier run's VTK files
+sinter_only() {
+  "$liggghts" -in "$cases/sinter/in.sinter" -var cases "$cases" -log none -var packfile "$work/run/pack.restart" \
+    -var out "$work/short" -var checkEvery 50 -var vtkEvery 100 "$@" > "$work/short.txt" 2>&1 || fail "sinter-only run $*"
+}
+sinter_only -var maxSteps 130
+[[ $(value "$work/short/summary.txt" steps) == 130 ]] || fail "maxSteps 130: ended at step $(value "$work/short/summary.txt" steps)"
+sinter_only -var maxSteps 60
+vtk_files=$(cd "$work/short/vtk" && ls sinter_[0-9]*.vtk | sort -t_ -k2 -n | tr '\n' ' ')
+dump_steps=$(awk '/^ITEM: TIMESTEP/ { getline; printf "%s ", $1 }' "$work/short/sinter.dump")
+[[ $vtk_files == "sinter_0.vtk sinter_60.vtk " && $dump_steps == "0 50 60 " ]] ||
+  fail "maxSteps 60 after 130: VTK files '$vtk_files', dump steps '$dump_steps'"
+
 if [[ -n $post ]]; then
   "$post" --csv "$work/post.csv" --dt 5 "$work/run/sinter.dump" || fail "sinter-post failed"
   frames=$(grep -c '^ITEM: TIMESTEP' "$work/run/sinter.dump")

@@ -124,6 +124,9 @@ set_tests_properties(refuse.logged_explicit_below_limit refuse.logged_implicit_m
 # dropped the message still buffered for a redirected standard output: liggghts-sinter and the plugin
 # flush every stream first (contact_models/mpi_abort_flush.cpp). LIGGGHTS writes these to the screen only.
 file(WRITE ${OVERRIDES}/missing_include.in "print 'before the stop'\ninclude ${WORK}/no_such_file.in\n")
+# Under fix sinter/adapt the overlap-jump stop points to its bounds (it had recommended the fix running).
+refusal_test(overlap_jump_under_adapt "Choose timestep <= 0.140134 s \\(fix sinter/adapt: a smaller dtMin, dtMax or neckChange\\), or a larger massScaling"
+             -var integrator implicit -var timestepping adaptive -var beta 1e12 -var dtMax 1e5 -var h0 0.0001 -var tend 1e6)
 function(liggghts_stop_test name runner)
   add_test(NAME refuse.liggghts_stop_kept_${name}
            COMMAND bash -c "${runner} -in ${OVERRIDES}/missing_include.in -log none > '${WORK}/missing_include_${name}.out' 2>&1; echo \"status $?\"; grep -E '^(before the stop|ERROR on proc 0: Cannot open input script)' '${WORK}/missing_include_${name}.out'")
