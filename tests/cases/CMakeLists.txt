@@ -24,3 +24,11 @@ add_test(NAME cases_refuse_settings
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refuse_settings.sh $<TARGET_FILE:liggghts-sinter> ${PROJECT_SOURCE_DIR}/cases
           ${CMAKE_CURRENT_BINARY_DIR}/refuse_settings)
 set_tests_properties(cases_refuse_settings PROPERTIES LABELS cases TIMEOUT 120)
+# scripts/run_case.sh: refusals that keep the user's files, -var precedence over --quick, frame times
+# between the checks, clearing only its own outputs (two 60-sphere runs, seconds).
+if(TARGET sinter-post)
+  add_test(NAME cases_run_case_script
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_case_script.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:liggghts-sinter>
+            $<TARGET_FILE:sinter-post> ${CMAKE_CURRENT_BINARY_DIR}/run_case_script)
+  set_tests_properties(cases_run_case_script PROPERTIES LABELS cases TIMEOUT 120)
+endif()
