@@ -127,7 +127,7 @@ stdbuf -oL "$liggghts" -in "$root/cases/system1/in.system1" -var cases "$root/ca
   "${vars[@]}" -log "$out/log.liggghts" > "$out/screen.txt" 2>&1 || {
   rc=$?
   # LIGGGHTS' ERROR lines may be missing from screen.txt (stdout redirected to a file): the log has them too
-  grep -a -h -A3 ERROR "$out/screen.txt" || grep -a -h -A3 ERROR "$out/log.liggghts" 2> /dev/null ||
+  grep -a -h -B1 -A3 ERROR "$out/screen.txt" || grep -a -h -A3 ERROR "$out/log.liggghts" 2> /dev/null ||
     tail -20 "$out/screen.txt"
   echo "run_case.sh: LIGGGHTS failed (exit status $rc); log $out/log.liggghts, screen output $out/screen.txt" >&2
   exit 1
