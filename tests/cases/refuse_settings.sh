@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The case files check their settings before anything runs: each bad setting below must stop the run
-# (non-zero status) with its message, before the packing starts, and leave no stray directories.
+# (non-zero status) with its message, before the packing starts, and leave no stray directories; so must
+# a stage sinter of a packing of one sphere or without contacts.
 #   refuse_settings.sh LIGGGHTS CASES_DIR WORK_DIR
 set -uo pipefail
 liggghts=$1 cases=$2 work=$3
@@ -35,6 +36,16 @@ expect $s1 '^ERROR: checkEvery = 0 is not a whole number of steps in \[1, 214748
 expect $s1 '^ERROR: dumpEvery = 12.5 is not a whole number of steps' -var dumpEvery 12.5
 expect $s1 '^ERROR: out holds a space \(between [^ ]*/with and space\)' -var out "$work/with space"
 expect sinter/in.sinter '^ERROR: packfile holds a space' -var packfile "$work/pack restart"
+# packings that cannot sinter (one sphere; no contacts at 2 %) stop when the sintering starts
+for packing in "1 0.62" "20 0.02"; do
+  set -- $packing
+  "$liggghts" -in "$cases/$s1" -var cases "$cases" -log none -var stage pack -var natoms "$1" -var fraction "$2" \
+    -var out "$work/pack_$1" > pack.txt 2>&1 || { echo "FAIL: packing $1 spheres at $2"; tail -3 pack.txt; failures=$((failures + 1)); }
+done
+expect $s1 '^ERROR: the packing [^ ]*/pack_1/pack.restart holds 1 sphere\(s\): the sintering needs at least 2' \
+  -var stage sinter -var packfile "$work/pack_1/pack.restart"
+expect $s1 '^ERROR: the packing [^ ]*/pack_20/pack.restart has no contacts \(0 per sphere\)' \
+  -var stage sinter -var packfile "$work/pack_20/pack.restart"
 # the choice lines name the accepted values
 grep -q 'integrator Implicit (implicit|explicit|quasistatic)' <("$liggghts" -in "$cases/$s1" -var cases "$cases" -log none -var out "$work/out" -var integrator Implicit 2>&1) ||
   { echo "FAIL: the settings line does not list the integrators"; failures=$((failures + 1)); }
