@@ -36,6 +36,9 @@ expect $s1 '^ERROR: checkEvery = 0 is not a whole number of steps in \[1, 214748
 expect $s1 '^ERROR: dumpEvery = 12.5 is not a whole number of steps' -var dumpEvery 12.5
 expect $s1 '^ERROR: out holds a space \(between [^ ]*/with and space\)' -var out "$work/with space"
 expect sinter/in.sinter '^ERROR: packfile holds a space' -var packfile "$work/pack restart"
+# an output directory that cannot be made (a file in its path) stops before the packing
+touch "$work/afile"
+expect $s1 '^ERROR on proc 0: Cannot open print file [^ ]*/afile/sub/pack.restart.txt.check' -var out "$work/afile/sub"
 # packings that cannot sinter (one sphere; no contacts at 2 %) stop when the sintering starts
 for packing in "1 0.62" "20 0.02"; do
   set -- $packing
