@@ -124,6 +124,10 @@ set_tests_properties(refuse.logged_explicit_below_limit refuse.logged_implicit_m
 # dropped the message still buffered for a redirected standard output: liggghts-sinter and the plugin
 # flush every stream first (contact_models/mpi_abort_flush.cpp). LIGGGHTS writes these to the screen only.
 file(WRITE ${OVERRIDES}/missing_include.in "print 'before the stop'\ninclude ${WORK}/no_such_file.in\n")
+# The two-sphere case's own settings: a run shorter than half a step (it wrote a CSV of its header only),
+# and a radius of 0 (LIGGGHTS: "Fix nve/sphere requires extended particles").
+refusal_test(two_spheres_tend_below_step "ERROR: tend = 100 s is less than half the time step dt = 1000 s: no step would run" -var dt 1000)
+refusal_test(two_spheres_radius_zero "ERROR: radius1 = 0 m, radius2 = 22e-6 m: both must be in \\(0, inf\\)" -var radius1 0)
 # Under fix sinter/adapt the overlap-jump stop points to its bounds (it had recommended the fix running).
 refusal_test(overlap_jump_under_adapt "Choose timestep <= 0.140134 s \\(fix sinter/adapt: a smaller dtMin, dtMax or neckChange\\), or a larger massScaling"
              -var integrator implicit -var timestepping adaptive -var beta 1e12 -var dtMax 1e5 -var h0 0.0001 -var tend 1e6)
@@ -241,6 +245,9 @@ file(WRITE ${OVERRIDES}/keyword_as_fix_id.in
      "fix maxOverlapChange all wall/gran model sintering tangential sintering primitive type 1 zplane -1e-3 maxOverlapChange 0.5\n")
 add_test(NAME run.keyword_as_fix_id COMMAND bash -c "mkdir -p '${WORK}/keyword_as_fix_id' && cd '${WORK}/keyword_as_fix_id' && $<TARGET_FILE:liggghts-sinter> ${TWO_SPHERES_TEXT} -var overrides ${OVERRIDES}/keyword_as_fix_id.in > run.out 2>&1; echo \"status $?\"")
 set_tests_properties(run.keyword_as_fix_id PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^status 0\n$")
+# With a gap (h0 < 0) the neck radius column is 0, not -0.
+add_test(NAME two_spheres.gap_neck_zero COMMAND bash -c "mkdir -p '${WORK}/gap' && cd '${WORK}/gap' && $<TARGET_FILE:liggghts-sinter> ${TWO_SPHERES_TEXT} -var h0 -0.01 -var un0 1e-9 > gap.out 2>&1 && awk -F, 'NR > 1 && $2 < 0 { n++; if ($3 != \"0\") bad++ } END { print n, \"gap rows,\", bad + 0, \"with a != 0\" }' two_spheres.csv")
+set_tests_properties(two_spheres.gap_neck_zero PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^[1-9][0-9]* gap rows, 0 with a != 0\n$")
 
 # 1000 spheres in contact, 100 steps: 1 vs 2 MPI ranks, the plugin, and restarts.
 add_executable(compare_dumps compare_dumps.cpp)
