@@ -44,6 +44,43 @@ case $what in
     echo "a,b" > other.csv
     if "$scripts/plot" -o figures other.csv 2> err.txt; then echo "FAIL: plot accepted other.csv"; exit 1; fi
     grep -q "not a sinter-post CSV" err.txt || { echo "FAIL: message: $(cat err.txt)"; exit 1; }
+    # Labels and titles are text, not gnuplot syntax: no command substitution, no backslash escapes
+    # (a trailing one had broken the plot command); a label may hold '='; an -o path with a quote and a
+    # file named like a gnuplot pipe ('<...') are taken as names.
+    cp slow.csv '<slow.csv'
+    "$scripts/plot" -o "it's figures" --title 'T `touch touched` \' 'a_b^c `touch touched`=slow.csv' \
+      'ends in \=fast.csv' 'R = 22 um=<slow.csv' 2> err.txt || { echo "FAIL: plot of odd labels: $(cat err.txt)"; exit 1; }
+    [[ ! -e touched && ! -e it ]] || { echo "FAIL: a label ran a command, or the -o path was cut"; exit 1; }
+    check_png "it's figures/variance_vs_densification.png"
+    # expect_error MESSAGE ARGS...: plot fails, saying MESSAGE
+    expect_error() {
+      local message=$1
+      shift
+      if "$scripts/plot" "$@" 2> err.txt; then echo "FAIL: plot $* succeeded"; exit 1; fi
+      grep -qF -- "$message" err.txt || { echo "FAIL: plot $*: $(cat err.txt), expected '$message'"; exit 1; }
+    }
+    cat slow.csv fast.csv > joined.csv
+    expect_error "joined.csv:8: a second header line (files joined together?)" -o bad joined.csv
+    { head -n 3 slow.csv; sed -n 2p slow.csv; } > back.csv
+    expect_error "back.csv:4: step 0 after step 1000: the steps must rise" -o bad back.csv
+    awk -F, 'BEGIN { OFS = "," } NR > 1 { $6 = "nan" } 1' slow.csv > nan.csv
+    expect_error "nan.csv:2: field 6 is not a number" -o bad nan.csv
+    expect_error "'=slow.csv': LABEL=FILE needs a label" -o bad =slow.csv
+    expect_error "-o needs a directory, not the option '--title'" -o --title x slow.csv
+    [[ ! -e bad ]] || { echo "FAIL: a refused plot made its directory"; exit 1; }
+    # Files without times next to files with times: the time axes show steps for all, said so; a file
+    # without rows next to others is left out, said so.
+    "$post" slow.dump --csv untimed.csv
+    head -n 1 slow.csv > empty.csv
+    "$scripts/plot" -o mixed slow.csv untimed.csv empty.csv 2> err.txt
+    grep -qF "the time axes show steps: no times in untimed.csv" err.txt && grep -qF "empty.csv: no rows, left out" err.txt ||
+      { echo "FAIL: mixed files: $(cat err.txt)"; exit 1; }
+    # A gnuplot that fails leaves the earlier figures as they were.
+    mkdir -p fakebin && printf '#!/bin/sh\ncat > /dev/null; echo "gnuplot: broken" >&2; exit 1\n' > fakebin/gnuplot && chmod +x fakebin/gnuplot
+    cp figures/variance_vs_densification.png before.png
+    if PATH=$PWD/fakebin:$PATH "$scripts/plot" -o figures slow.csv 2> err.txt; then echo "FAIL: plot with a failing gnuplot succeeded"; exit 1; fi
+    grep -qF "no figure in figures was changed" err.txt && cmp -s before.png figures/variance_vs_densification.png &&
+      [[ -z $(ls -A figures | grep -v '^[a-z_]*\.png$') ]] || { echo "FAIL: a failing gnuplot changed figures: $(cat err.txt)"; exit 1; }
     ;;
   render)
     prefix=${SINTER_PARAVIEW:-/opt/sinter-paraview}
