@@ -45,6 +45,12 @@ foreach(picture plot render)
   set_tests_properties(postprocess.pictures_${picture} PROPERTIES LABELS postprocess SKIP_RETURN_CODE 77
                                                                   TIMEOUT 120 RESOURCE_LOCK xvfb)
 endforeach()
+# postprocess/render's refusals of bad input, and the awkward frames it draws (one particle, vectors).
+add_test(NAME postprocess.render_errors
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_render_errors.sh $<TARGET_FILE:sinter-post>
+                 $<TARGET_FILE:sinter-post-gen> ${SINTER_POST_SCRIPTS} ${CMAKE_CURRENT_BINARY_DIR}/render_errors)
+set_tests_properties(postprocess.render_errors PROPERTIES LABELS postprocess SKIP_RETURN_CODE 77 TIMEOUT 300
+                                                          RESOURCE_LOCK xvfb)
 
 # Command-line behaviour: CSV layout, defaults, error messages and exit status.
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
