@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   liggghts libliggghts-dev libvtk9-dev libopenmpi-dev openmpi-bin
-  libnanoflann-dev libeigen3-dev libcli11-dev libqhull-dev zlib1g-dev libdeflate-dev pkg-config
+  libnanoflann-dev libeigen3-dev libcli11-dev libqhull-dev zlib1g-dev libdeflate-dev
   clang libclang-rt-14-dev libgtest-dev
   gnuplot-nox
   xvfb xauth

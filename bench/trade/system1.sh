@@ -12,17 +12,23 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 out=$root/results/trade
 quick=0
 for arg in "$@"; do
-  case $arg in --quick) quick=1 ;; *) out=$arg ;; esac
+  case $arg in
+    --quick) quick=1 ;;
+    -*) echo "system1.sh: unknown option '$arg' (usage: system1.sh [OUT] [--quick])" >&2; exit 2 ;;
+    *) out=$arg ;;
+  esac
 done
 exe=$(realpath -e "${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}") || exit 1
 post=$(realpath -e "${SINTER_POST:-$root/build/bin/sinter-post}") || exit 1
-work=$out/system1
+end=0.05
+((quick)) && end=0.01
+# The runs of each end densification apart: a full run after --quick into the same OUT had taken the
+# quick runs as done.
+work=$out/system1_to_$end
 mkdir -p "$work"
 # A private copy: the shared build directory may be rebuilt during a long run.
 cp "$exe" "$work/liggghts-sinter"
 exe=$work/liggghts-sinter
-end=0.05
-((quick)) && end=0.01
 
 run() { # name, then -var pairs
   local name=$1
@@ -38,7 +44,7 @@ run() { # name, then -var pairs
   return $status
 }
 
-if [[ ! -f $work/pack.restart ]]; then
+if [[ ! -f $work/pack.restart.txt ]]; then # (the summary marks a finished packing)
   (cd "$root" && "$exe" -in cases/system1/in.system1 -var stage pack -var packfile "$work/pack.restart" \
     -var out "$work/pack" -log "$work/pack.log" >"$work/pack.screen" 2>&1) || { echo "packing failed"; exit 1; }
 fi

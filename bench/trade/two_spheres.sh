@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/results/trade}
 exe=$(realpath -e "${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}") || exit 1
 checker=$(realpath -e "${TWO_SPHERE_CHECK:-$root/build/bin/two_sphere_check}") || exit 1
-mkdir -p "$out/two_spheres"
+mkdir -p "$out/two_spheres" && out=$(cd "$out" && pwd) # (absolute: the runs write from OUT/two_spheres)
 cd "$out/two_spheres" || exit 2
 common=(radius1 22e-6 radius2 22e-6 temperature 1323.15 h0 0.01)
 tend=3e5

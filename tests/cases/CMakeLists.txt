@@ -32,3 +32,8 @@ if(TARGET sinter-post)
             $<TARGET_FILE:sinter-post> ${CMAKE_CURRENT_BINARY_DIR}/run_case_script)
   set_tests_properties(cases_run_case_script PROPERTIES LABELS cases TIMEOUT 120)
 endif()
+# scripts/logged_times.sh: logged times in, swapped arguments refused.
+add_test(NAME cases_logged_times
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/logged_times_test.sh ${PROJECT_SOURCE_DIR}/scripts/logged_times.sh
+          ${CMAKE_CURRENT_BINARY_DIR}/logged_times)
+set_tests_properties(cases_logged_times PROPERTIES LABELS cases)
