@@ -37,3 +37,9 @@ add_test(NAME cases_logged_times
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/logged_times_test.sh ${PROJECT_SOURCE_DIR}/scripts/logged_times.sh
           ${CMAKE_CURRENT_BINARY_DIR}/logged_times)
 set_tests_properties(cases_logged_times PROPERTIES LABELS cases)
+# scripts/sweep.sh with stand-in LIGGGHTS and sinter-post scripts: bad arguments and results directories
+# refused, failed post-processing / runs / packings reported (exit 1) and left out of figures and means,
+# the redo of a run that lost spheres, --no-retry names, the lock, SIGTERM (seconds).
+add_test(NAME cases_sweep_errors
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_errors.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_errors)
+set_tests_properties(cases_sweep_errors PROPERTIES LABELS cases TIMEOUT 60)
