@@ -23,7 +23,7 @@
 #                          massive  inertia, integrated without numerical lag: fix sinter/implicit with
 #                                   beta = 1e19 for every case (one beta for all, as in the paper), fixed
 #                                   dt = DT: on System 1 at 22 um / 1050 C the densification lags the
-#                                   massless one by 12 % at 60000 s (time to 0.34: +8 %); the inertial lag
+#                                   massless one by 11 % at 60000 s (time to 0.34: +8.8 %); the inertial lag
 #                                   falls like beta Delta_b^2 / R^5 (larger R, lower T)
 #                          paperbeta the paper's beta = 1e12 where it runs stably: as massless (fix
 #                                   sinter/implicit, adaptive step) with beta = 1e12; its inertial lag is

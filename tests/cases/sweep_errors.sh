@@ -184,7 +184,8 @@ grep -qF "6 sintering runs: 0 done, 6 to do" "$work/noretry.log" || fail "--no-r
 mkdir -p "$work/locked/quick"
 (exec 9>> "$work/locked/quick/.lock"; flock 9; echo 4242 > "$work/locked/quick/.lock"; exec sleep 20) &
 holder=$!
-sleep 0.5
+# (until the holder has the lock: a fixed wait lost the race on a loaded machine)
+for _ in $(seq 100); do grep -qs 4242 "$work/locked/quick/.lock" && break; sleep 0.1; done
 run "$work/locked.log" "${q[@]}" --regimes massless --results "$work/locked"
 kill "$holder" 2> /dev/null || true; wait "$holder" 2> /dev/null || true
 expect 2 "$work/locked.log" "in use by another sweep.sh (pid 4242)"
@@ -199,6 +200,6 @@ fpid=$(sed -n 's/^fake pid \([0-9]*\):.*/\1/p' "$r/log.liggghts")
 kill -TERM "$spid"
 rc=0; wait "$spid" || rc=$?
 expect 143 "$work/term.log" "interrupted (SIGTERM)"
-sleep 0.3
+for _ in $(seq 50); do kill -0 "$fpid" 2> /dev/null || break; sleep 0.1; done
 ! kill -0 "$fpid" 2> /dev/null || { kill "$fpid"; fail "the LIGGGHTS stand-in survived SIGTERM to sweep.sh"; }
 echo "PASS"
