@@ -99,18 +99,20 @@ dump_frames() { awk 'p { if (!n || $1 != last) n++; last = $1; p = 0; next } /^I
 # their number is written to DIR/lost.txt. Status 0: post.csv complete; 1: failed (post_msg says why; no
 # post.csv is left then); 2: sinter-post not found.
 post_msg=""
+# true when the sinter-post CSV FILE has one row per frame (FRAMES), the last at step STEPS; rows and last set
+csv_complete() { # FILE FRAMES STEPS
+  rows=$(($(wc -l < "$1") - 1)) last=$(tail -1 "$1" | cut -d, -f1)
+  [[ $rows == "$2" && $last == "$3" ]]
+}
 postprocess_run() {
   local dir=$1 post dt frames rows last steps rc
   post_msg=""
   [[ -s $dir/sinter.dump ]] || { rm -f "$dir/post.csv" "$dir/lost.txt"; post_msg="no sinter.dump"; return 1; }
   frames=$(dump_frames "$dir/sinter.dump")
   steps=$(tr ' ' '\n' < "$dir/summary.txt" | sed -n 's/^steps=//p')
-  if [[ -s $dir/post.csv ]]; then
-    rows=$(($(wc -l < "$dir/post.csv") - 1)) last=$(tail -1 "$dir/post.csv" | cut -d, -f1)
-    if [[ $rows == "$frames" && $last == "$steps" ]]; then
-      [[ -s $dir/lost.txt ]] || awk -F, 'NR == 2 { n0 = $3 } END { print n0 - $3 }' "$dir/post.csv" > "$dir/lost.txt"
-      return 0
-    fi
+  if [[ -s $dir/post.csv ]] && csv_complete "$dir/post.csv" "$frames" "$steps"; then
+    [[ -s $dir/lost.txt ]] || awk -F, 'NR == 2 { n0 = $3 } END { print n0 - $3 }' "$dir/post.csv" > "$dir/lost.txt"
+    return 0
   fi
   post=$(find_post)
   [[ -n $post ]] || { post_msg="not post-processed (sinter-post not found)"; return 2; }
@@ -124,8 +126,7 @@ postprocess_run() {
     post_msg="sinter-post failed (exit status $rc): $(grep -v '^ *$' "$dir/post.err" | tail -1 | head -c 200) (see $dir/post.err; delete the run directory to redo the run)"
     return 1
   fi
-  rows=$(($(wc -l < "$dir/post.csv.part") - 1)) last=$(tail -1 "$dir/post.csv.part" | cut -d, -f1)
-  if [[ $rows != "$frames" || $last != "$steps" ]]; then
+  if ! csv_complete "$dir/post.csv.part" "$frames" "$steps"; then
     rm -f "$dir/post.csv.part"
     post_msg="sinter-post wrote $rows rows (last step $last) for the $frames frames of sinter.dump (run to step $steps)"
     return 1
@@ -146,6 +147,15 @@ lost_many() {
     awk -v l="$(cat "$1/lost.txt")" '{ for (k = 1; k <= NF; k++) if ($k ~ /^atoms_start=/) n = substr($k, 13) }
       END { exit !(l > 0.01 * n) }' "$1/summary.txt"
 }
+# true when the done run DIR of REGIME is to be redone: a massless run, not a redo itself, that lost too many
+needs_redo() { [[ $2 == massless && ! -e $1.coarse && ! -e $1/refined ]] && lost_many "$1"; }
+
+# The reason of a failed LIGGGHTS run (status STATUS, OUTPUT missing) into DIR/FAILED: the first ERROR and
+# LINES-1 lines after it, else the last LINES lines of screen.txt, else a line saying there was no output.
+record_failure() { # DIR STATUS OUTPUT LINES
+  { grep -a -m1 -A$(($4 - 1)) ERROR "$1/screen.txt" || tail -"$4" "$1/screen.txt"; } > "$1/FAILED" 2> /dev/null || true
+  [[ -s $1/FAILED ]] || echo "LIGGGHTS exited with status $2 without $3 and without output" > "$1/FAILED"
+}
 
 # ---------------------------------------------------------------- one job (called through xargs)
 # job pack KEY SYSTEM ARGS...   |   job sinter REGIME NAME PACKKEY ARGS...
@@ -165,9 +175,7 @@ if [[ ${1:-} == --job ]]; then
         [[ -s $dir/pack.restart.txt ]]; then
       echo "packed   $key ($(($(date +%s) - start)) s): $(cat "$dir/pack.restart.txt")"
     else
-      rc=$?
-      { grep -a -m1 ERROR "$dir/screen.txt" || tail -1 "$dir/screen.txt"; } > "$dir/FAILED" 2> /dev/null || true
-      [[ -s $dir/FAILED ]] || echo "LIGGGHTS exited with status $rc without pack.restart.txt and without output" > "$dir/FAILED"
+      record_failure "$dir" $? pack.restart.txt 1
       echo "FAILED   packing $key: $(head -c 300 "$dir/FAILED")"
     fi
     exit 0
@@ -188,7 +196,7 @@ if [[ ${1:-} == --job ]]; then
   }
   if [[ -s $dir/summary.txt ]]; then
     # done; a run of an earlier sweep that lost too many spheres is redone now
-    [[ $regime == massless && ! -e $dir.coarse && ! -e $dir/refined ]] && lost_many "$dir" || exit 0
+    needs_redo "$dir" "$regime" || exit 0
     start_redo
   fi
   redo=""
@@ -210,9 +218,7 @@ if [[ ${1:-} == --job ]]; then
         start_redo; redo=1; refine_args "$@"; set -- "${args[@]}"; continue
       fi
     else
-      rc=$?
-      { grep -a -m1 -A2 ERROR "$dir/screen.txt" || tail -3 "$dir/screen.txt"; } > "$dir/FAILED" 2> /dev/null || true
-      [[ -s $dir/FAILED ]] || echo "LIGGGHTS exited with status $rc without summary.txt and without output" > "$dir/FAILED"
+      record_failure "$dir" $? summary.txt 3
       echo "FAILED   $regime/$name ($(($(date +%s) - start)) s): $(head -c 300 "$dir/FAILED")"
     fi
     break
@@ -412,7 +418,7 @@ for reg in "${regime_list[@]}"; do
     echo "sinter $reg $name $key -var radius $r -var temperature $t -var eta $e $(regime_args "$reg" "$r" "$t")" >> "$jobfile"
     d=$results/runs/$reg/$name
     if [[ -s $d/summary.txt ]]; then
-      if [[ $reg == massless && ! -e $d.coarse && ! -e $d/refined ]] && lost_many "$d"; then redos=$((redos + 1)); todo=$((todo + 1))
+      if needs_redo "$d" "$reg"; then redos=$((redos + 1)); todo=$((todo + 1))
       else done_before=$((done_before + 1)); fi
     elif [[ -e $d/FAILED && -z ${SWEEP_RETRY:-} ]]; then failed_before=$((failed_before + 1))
     else todo=$((todo + 1)); fi
