@@ -313,14 +313,9 @@ int run(int argc, char **argv) {
       volume.value_or(frame.box && frame.box->all_periodic() ? VolumeMethod::Box : VolumeMethod::Gyration);
   std::ofstream csv_file;
   const bool csv_to_stdout = csv_path == "-" || (csv_path.empty() && vtk_dir.empty());
+  const bool csv_wanted = csv_to_stdout || !csv_path.empty();
   const std::string csv_name = csv_to_stdout ? "standard output" : "--csv " + csv_path;
-  if (!csv_path.empty() && !csv_to_stdout) {
-    errno = 0;
-    csv_file.open(csv_path);
-    if (!csv_file)
-      throw sinter::InputError(cannot_write_csv(csv_name));
-  }
-  std::ostream *csv = csv_to_stdout ? &std::cout : csv_file.is_open() ? &csv_file : nullptr;
+  std::ostream *csv = nullptr; // set by open_csv, at the first row
   // Each row is checked as it is written (errno then tells why): a failed stream writes nothing more.
   const auto write_csv = [&](const auto &write) {
     errno = 0;
@@ -328,10 +323,21 @@ int run(int argc, char **argv) {
     if (!*csv)
       throw sinter::InputError(cannot_write_csv(csv_name));
   };
-  if (csv)
+  // The CSV is opened (an earlier file truncated) and its header written with the first row, so that an
+  // error of the first frame found by its analysis (a duplicate id, a box too narrow for the cutoff, an
+  // option the frame does not allow) leaves an earlier file as it was.
+  const auto open_csv = [&] {
+    if (!csv_to_stdout) {
+      errno = 0;
+      csv_file.open(csv_path);
+      if (!csv_file)
+        throw sinter::InputError(cannot_write_csv(csv_name));
+    }
+    csv = csv_to_stdout ? &std::cout : &csv_file;
     write_csv([](std::ostream &out) {
       out << "step,time,n,densification,variance,theta_mean_deg,coordination_mean\n";
     });
+  };
   // The .vtp files are written while the next frame is read and analysed, but for VTK inputs.
   std::optional<sinter::VtkSeriesWriter> vtk;
   if (!vtk_dir.empty())
@@ -361,8 +367,10 @@ int run(int argc, char **argv) {
       if (dt && !std::isfinite(time))
         throw sinter::InputError(sinter::step_at(frame) + ": time = step * --dt " + dt_text +
                                  " is beyond the largest number (1.8e308): choose a smaller --dt");
-      if (csv) {
+      if (csv_wanted) {
         const auto start = Clock::now();
+        if (!csv)
+          open_csv();
         write_csv([&](std::ostream &out) {
           out << m.step << ',' << sinter::format_number(time) << ',' << m.n << ','
               << sinter::format_number(m.densification) << ',' << sinter::format_number(m.variance) << ','

@@ -227,6 +227,10 @@ shell_test(cli_csv_cannot_write "$<TARGET_FILE:sinter-post> '${corpus}/simple.du
   "^--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv /dev/full: cannot write: No space left on device\nstatus 1\n--csv [^\n]*/cli: cannot write: Is a directory\nstatus 1\n--csv: '[^\n]*/cli' is the directory that --vtk '[^\n]*/cli' writes into\nRun with --help for more information.\nstatus 2\n$")
 shell_test(cli_vtk_old_collection_removed "rm -rf '${out}/old_pvd' && mkdir -p '${out}/old_pvd' && echo old > '${out}/old_pvd/sinter.pvd' && $<TARGET_FILE:sinter-post> '${corpus}/simple.dump' '${corpus}/duplicate_id_later.dump' --vtk '${out}/old_pvd' 2> /dev/null; echo \"status $?\"; ls '${out}/old_pvd'"
   "^status 1\nsinter_0.vtp\nsinter_10.vtp\n$")
+# An error of the first frame found by its analysis (a duplicate id; --volume box for a frame without a box)
+# leaves an earlier --csv file as it was, as the errors of its parsing do (it had been cut to the header).
+shell_test(cli_csv_kept_on_first_frame_error "for input in '${corpus}/duplicate_id.dump --volume gyration' '${data}/liggghts_periodic_0.vtp --volume box'; do echo 'earlier rows' > '${out}/kept.csv' && $<TARGET_FILE:sinter-post> $input --csv '${out}/kept.csv' 2> /dev/null; echo \"status $?\"; cat '${out}/kept.csv'; done"
+  "^status 1\nearlier rows\nstatus 1\nearlier rows\n$")
 
 # A time step * --dt beyond the doubles is an error naming both (it was an empty time field).
 cli_test(time_overflow "${corpus}/late_step.dump|--dt|1e300" -DFAIL=1
