@@ -609,20 +609,24 @@ void Analysis::gather(const Frame &frame) {
   radius_ = gr_.data();
   if (options_.intersect)
     return;
-  // Missing ids, then new ones (both for renumbered particles); new ones alone name the line of the first.
+  // Missing ids, then new ones (both for renumbered particles); the line named is that of the first new one.
+  const auto count_of = [](std::size_t count) {
+    return std::to_string(count) + (count == 1 ? " id " : " ids ");
+  };
   std::string wrong;
   if (!missing.empty()) {
     std::sort(missing.begin(), missing.end()); // named in the first frame's order
     std::vector<std::int64_t> ids;
     for (const std::uint32_t k : missing)
       ids.push_back(file_ids_[k]);
-    wrong = std::to_string(missing.size()) + " ids of the first frame are missing: " + list_ids(ids);
+    wrong = count_of(missing.size()) + "of the first frame " + (missing.size() == 1 ? "is" : "are") +
+            " missing: " + list_ids(ids);
   }
   if (!unknown.empty())
-    wrong += (wrong.empty() ? "" : ", and ") + std::to_string(unknown.size()) +
-             " ids are not in the first frame: " + list_ids(unknown);
+    wrong += (wrong.empty() ? "" : ", and ") + count_of(unknown.size()) +
+             (unknown.size() == 1 ? "is" : "are") + " not in the first frame: " + list_ids(unknown);
   if (!wrong.empty())
-    throw InputError((missing.empty() ? where(frame, first_unknown) : step_at(frame)) + ": " + wrong +
+    throw InputError((unknown.empty() ? step_at(frame) : where(frame, first_unknown)) + ": " + wrong +
                      " (--intersect drops them)");
 }
 

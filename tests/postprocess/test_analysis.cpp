@@ -646,9 +646,14 @@ TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
   Frame renamed = first;
   renamed.source = "c.dump";
   renamed.id[4] = 99;
+  EXPECT_EQ(error_of([&] { analyse(strict, renamed); }),
+            "c.dump: step 0: 1 id of the first frame is missing: 5, and 1 id is not in the first frame: 99 "
+            "(--intersect drops them)");
+  // In a text dump the message names the line of the first new id, also when ids are missing too.
+  renamed.first_line = 100;
   EXPECT_EQ(
       error_of([&] { analyse(strict, renamed); }),
-      "c.dump: step 0: 1 ids of the first frame are missing: 5, and 1 ids are not in the first frame: 99 "
+      "c.dump:104: step 0: 1 id of the first frame is missing: 5, and 1 id is not in the first frame: 99 "
       "(--intersect drops them)");
   Frame duplicate = first;
   duplicate.id[4] = 1;
@@ -661,7 +666,7 @@ TEST(Ids, MissingNewAndDuplicateIdsAreErrorsOrDroppedWithIntersect) {
   extra.z.push_back(0);
   extra.radius.push_back(1);
   EXPECT_EQ(error_of([&] { analyse(strict, extra); }),
-            ": step 0: 1 ids are not in the first frame: 77 (--intersect drops them)");
+            ": step 0: 1 id is not in the first frame: 77 (--intersect drops them)");
 
   AnalysisOptions options;
   options.intersect = true;
@@ -700,7 +705,7 @@ TEST(Ids, SparseAndNegativeIdsAreMappedLikeDenseOnes) {
   Frame unknown = sparse_moved;
   unknown.id[0] = -20000000 + 5; // inside the range of the ids, not one of them
   EXPECT_EQ(error_of([&] { analyse(b, unknown); }),
-            ": step 1: 1 ids of the first frame are missing: 10000090, and 1 ids are not in the first frame: "
+            ": step 1: 1 id of the first frame is missing: 10000090, and 1 id is not in the first frame: "
             "-19999995 (--intersect drops them)");
 }
 

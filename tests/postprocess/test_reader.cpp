@@ -132,10 +132,11 @@ TEST(ParseNumber, RandomDigitsAndExponentsAgreeWithStrtod) {
     const double expected = std::strtod(text.c_str(), nullptr);
     double value = 0;
     const bool accepted = parse_double(text, value);
-    if (errno == ERANGE) { // overflow or underflow: rejected, or (underflow) the same value
-      EXPECT_TRUE(!accepted || value == expected) << text;
+    if (errno == ERANGE && std::isinf(expected)) { // overflow: rejected
+      EXPECT_FALSE(accepted) << text;
       continue;
     }
+    // Underflow too (strtod's ERANGE for subnormals and for zero) gives strtod's value.
     ASSERT_TRUE(accepted) << text;
     EXPECT_EQ(value, expected) << text;
     EXPECT_EQ(std::signbit(value), std::signbit(expected)) << text;
@@ -288,6 +289,23 @@ TEST(ParseNumber, AcceptsPlainForms) {
     ASSERT_TRUE(parse_double(text, v)) << text;
     EXPECT_EQ(v, expected) << text;
   }
+}
+
+TEST(ParseNumber, NumbersBelowTheSmallestSubnormalAreSignedZeros) {
+  // strtod's rounding: below 2^-1075 a number is zero, with its sign; the text's digits and exponent
+  // both count ("0.001e-322" is 1e-325).
+  for (const char *text :
+       {"1e-400", "-2.5e-330", "0.001e-322", "000.0000e-99999999", "2e-324", "-1e-100000"}) {
+    double value = 1;
+    ASSERT_TRUE(parse_double(text, value)) << text;
+    EXPECT_EQ(value, 0.0) << text;
+    EXPECT_EQ(std::signbit(value), text[0] == '-') << text;
+  }
+  double value = 0;
+  ASSERT_TRUE(parse_double("5e-324", value));
+  EXPECT_EQ(value, std::strtod("5e-324", nullptr));
+  EXPECT_FALSE(parse_double("1000e306", value)); // 1e309: overflow, though its exponent is below 308
+  EXPECT_FALSE(parse_double("-0.1e310", value));
 }
 
 TEST(ParseNumber, RejectsNonNumbers) {
