@@ -22,7 +22,6 @@
 #include <memory>
 #include <new>
 #include <optional>
-#include <regex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -194,12 +193,6 @@ std::string cannot_write_csv(const std::string &output) {
   return output + ": cannot write" + (errno != 0 ? std::string(": ") + std::strerror(errno) : "");
 }
 
-// Whether `name` is one that --vtk writes: sinter.pvd or sinter_STEP.vtp.
-bool vtk_output_name(const std::string &name) {
-  static const std::regex kNames(R"(sinter\.pvd|sinter_-?[0-9]+\.vtp)");
-  return std::regex_match(name, kNames);
-}
-
 // Outputs that would overwrite a DUMP file (read from memory while the output is written) or one
 // another: a message naming them, or empty. Paths that do not exist yet are compared as written.
 std::string overwritten_input(const std::vector<std::string> &dumps, const std::string &csv_path,
@@ -223,11 +216,11 @@ std::string overwritten_input(const std::vector<std::string> &dumps, const std::
   for (const std::string &dump : dumps) {
     if (csv_file && same(csv_path, dump))
       return "--csv: '" + csv_path + "' is the DUMP file '" + dump + "', which it would overwrite";
-    if (!vtk_dir.empty() && vtk_output_name(fs::path(dump).filename().string()) &&
+    if (!vtk_dir.empty() && sinter::vtk_output_name(fs::path(dump).filename().string()) &&
         same(directory_of(dump), vtk_dir))
       return "--vtk: '" + vtk_dir + "' holds the DUMP file '" + dump + "', which the output would overwrite";
   }
-  if (csv_file && !vtk_dir.empty() && vtk_output_name(fs::path(csv_path).filename().string()) &&
+  if (csv_file && !vtk_dir.empty() && sinter::vtk_output_name(fs::path(csv_path).filename().string()) &&
       same(directory_of(csv_path), vtk_dir))
     return "--csv: '" + csv_path + "' is a file that --vtk '" + vtk_dir + "' writes";
   if (csv_file && !vtk_dir.empty() && same(csv_path, vtk_dir))
@@ -404,8 +397,17 @@ int run(int argc, char **argv) {
   if (series.repeated_steps() > 0)
     std::fprintf(stderr, "sinter-post: %s skipped for repeating the step before (the first: %s)\n",
                  frames_text(series.repeated_steps()).c_str(), series.first_repeated().c_str());
-  if (vtk)
-    vtk->finish();
+  if (vtk) {
+    const std::vector<std::string> others = vtk->finish();
+    if (!others.empty())
+      std::fprintf(
+          stderr,
+          "sinter-post: note: %s also holds %zu sinter_STEP.vtp file%s that this run did not write, of an "
+          "earlier run perhaps (%s%s): sinter.pvd lists this run's frames only; remove %s before opening the "
+          "group sinter_*.vtp in ParaView\n",
+          vtk_dir.c_str(), others.size(), others.size() == 1 ? "" : "s", others.front().c_str(),
+          others.size() > 1 ? " ..." : "", others.size() == 1 ? "it" : "them");
+  }
   if (csv)
     write_csv([](std::ostream &out) { out.flush(); });
   if (timing)

@@ -19,9 +19,11 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <regex>
 
 namespace sinter {
 
@@ -49,6 +51,11 @@ public:
 };
 
 } // namespace
+
+bool vtk_output_name(const std::string &name) {
+  static const std::regex kNames(R"(sinter\.pvd|sinter_-?[0-9]+\.vtp)");
+  return std::regex_match(name, kNames);
+}
 
 VtkSeriesWriter::VtkSeriesWriter(std::string directory) : directory_(std::move(directory)) {
   std::error_code error;
@@ -136,7 +143,7 @@ void VtkSeriesWriter::write(std::int64_t step, double time, const ParticleFields
   });
 }
 
-void VtkSeriesWriter::finish() {
+std::vector<std::string> VtkSeriesWriter::finish() {
   wait();
   const std::string path = directory_ + "/sinter.pvd";
   std::ofstream out(path);
@@ -147,6 +154,20 @@ void VtkSeriesWriter::finish() {
   out << "  </Collection>\n</VTKFile>\n";
   if (!out.flush())
     throw InputError(path + ": cannot write");
+  std::vector<std::string> names;
+  for (const auto &[time, name] : written_)
+    names.push_back(name);
+  std::sort(names.begin(), names.end());
+  std::vector<std::string> others;
+  std::error_code error;
+  for (const auto &entry : std::filesystem::directory_iterator(directory_, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name != "sinter.pvd" && vtk_output_name(name) &&
+        !std::binary_search(names.begin(), names.end(), name))
+      others.push_back(name);
+  }
+  std::sort(others.begin(), others.end());
+  return others;
 }
 
 } // namespace sinter

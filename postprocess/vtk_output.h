@@ -12,6 +12,9 @@ namespace sinter {
 // The files are compressed and written on a thread of their own, one at a time, while the caller goes on
 // (with the next frame): write() returns once it has copied the fields. The caller must not use VTK (read
 // VTK files) while a file is written, but after wait().
+// Whether `name` is one that VtkSeriesWriter writes: sinter.pvd or sinter_STEP.vtp.
+bool vtk_output_name(const std::string &name);
+
 class VtkSeriesWriter {
 public:
   // Creates `directory` if needed.
@@ -26,7 +29,9 @@ public:
   // Waits for the file being written; its error comes here.
   void wait();
   // Waits for the last file (its error comes here), then writes DIRECTORY/sinter.pvd listing the frames.
-  void finish();
+  // Returns the names of the sinter_STEP.vtp files in the directory that this run did not write (of an
+  // earlier run), which ParaView's grouping of sinter_*.vtp would take for frames of this one.
+  std::vector<std::string> finish();
 
 private:
   std::string directory_;

@@ -232,6 +232,11 @@ shell_test(cli_vtk_old_collection_removed "rm -rf '${out}/old_pvd' && mkdir -p '
 shell_test(cli_csv_kept_on_first_frame_error "for input in '${corpus}/duplicate_id.dump --volume gyration' '${data}/liggghts_periodic_0.vtp --volume box'; do echo 'earlier rows' > '${out}/kept.csv' && $<TARGET_FILE:sinter-post> $input --csv '${out}/kept.csv' 2> /dev/null; echo \"status $?\"; cat '${out}/kept.csv'; done"
   "^status 1\nearlier rows\nstatus 1\nearlier rows\n$")
 
+# sinter_STEP.vtp files in the --vtk directory that the run did not write (an earlier run's, which
+# ParaView's group sinter_*.vtp would mix in) are named in a note, and left; sinter.pvd lists the run's own.
+shell_test(cli_vtk_notes_files_of_other_runs "rm -rf '${out}/stale' && mkdir -p '${out}/stale' && touch '${out}/stale/sinter_7.vtp' '${out}/stale/sinter_99.vtp' '${out}/stale/mine.vtp' && $<TARGET_FILE:sinter-post> '${data}/liggghts_periodic.dump' --vtk '${out}/stale' 2>&1; echo \"status $?\"; ls '${out}/stale' | tr '\\n' ' '; grep -c DataSet '${out}/stale/sinter.pvd'; $<TARGET_FILE:sinter-post> '${data}/liggghts_periodic.dump' --vtk '${out}/stale' 2>&1 | grep -c note"
+  "^sinter-post: note: [^ ]*/stale also holds 2 sinter_STEP.vtp files that this run did not write, of an earlier run perhaps \\(sinter_7.vtp ...\\): sinter.pvd lists this run's frames only; remove them before opening the group sinter_\\*.vtp in ParaView\nstatus 0\nmine.vtp sinter.pvd sinter_0.vtp sinter_1000.vtp sinter_1500.vtp sinter_500.vtp sinter_7.vtp sinter_99.vtp \n4\n1\n$")
+
 # A time step * --dt beyond the doubles is an error naming both (it was an empty time field).
 cli_test(time_overflow "${corpus}/late_step.dump|--dt|1e300" -DFAIL=1
          "-DSTDERR=late_step.dump: step 10000000000: time = step \\* --dt 1e300 is beyond the largest number \\(1.8e308\\): choose a smaller --dt")
