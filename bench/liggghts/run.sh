@@ -15,8 +15,11 @@
 # repetitions (default 7) of the times and of those ratios. An "A/A control" row reruns one configuration
 # against itself: its ratio shows the noise of the machine at the time. Times are LIGGGHTS' own "Loop time" and "Pair time" of
 # the timed run (after a 20-step warm-up run in the same process).
-# --quick: smaller packings, fewer steps, 3 repetitions (a smoke test of the script, ~1-2 min).
-# Logs and records.tsv go to --out (default results/bench-liggghts/<date>), never into the repository.
+# --quick: smaller packings, fewer steps, 3 repetitions unless --reps is given (a smoke test of the
+# script, ~1-2 min). --parts: any of 1-4, each once, separated by spaces.
+# Logs and records.tsv go to --out (default results/bench-liggghts/<date>), never into the repository;
+# with parts 1 or 2 its path must not contain a space or ':' (LD_PRELOAD of the plugin copy in it).
+# Exit status 1 if any run failed (the tables leave it out and count it in "ok runs"), 2 for bad options.
 # Environment: LIGGGHTS_SINTER (default build/bin/liggghts-sinter), SINTER_PLUGIN
 # (build/bin/libliggghts_sintering.so), LIGGGHTS (/usr/bin/liggghts).
 set -euo pipefail
@@ -25,23 +28,45 @@ root=$(cd "$here/../.." && pwd)
 exe=${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}
 plugin=${SINTER_PLUGIN:-$root/build/bin/libliggghts_sintering.so}
 stock=${LIGGGHTS:-/usr/bin/liggghts}
-reps=7 quick=0 parts="1 2 3 4" out=""
+reps=7 reps_given="" quick=0 parts="1 2 3 4" out=""
+die() { echo "run.sh: $*" >&2; exit 2; }
 while (($#)); do
   case $1 in
-    --quick) quick=1 reps=3 ;;
-    --reps) reps=$2; shift ;;
-    --parts) parts=$2; shift ;;
-    --out) out=$2; shift ;;
+    --quick) quick=1 ;;
+    --reps|--parts|--out)
+      (($# >= 2)) && [[ $2 != --* ]] || die "$1 needs a value ($1 $(case $1 in --reps) echo N ;; --parts) echo '"1 2 3 4"' ;; *) echo DIR ;; esac)); see --help"
+      case $1 in
+        --reps) [[ $2 =~ ^[1-9][0-9]*$ ]] || die "--reps '$2': the number of repetitions must be a whole number >= 1"
+                reps_given=$2 ;;
+        --parts) parts=$2 ;;
+        --out) [[ -n $2 ]] || die "--out '': needs a directory"; out=$2 ;;
+      esac
+      shift ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
-    *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
+    *) die "unknown option '$1' (accepted: --quick, --reps N, --parts LIST, --out DIR, --help)" ;;
   esac
   shift
 done
+# --quick sets 3 repetitions unless --reps is given (in either order).
+if [[ -n $reps_given ]]; then reps=$reps_given; elif ((quick)); then reps=3; fi
+# The parts: each of 1-4 at most once (a part named twice would mix two runs' repetitions in one table).
+seen=" "
+for part in $parts; do
+  [[ $part == [1-4] ]] || die "--parts '$parts': unknown part '$part' (accepted: 1, 2, 3, 4, separated by spaces)"
+  [[ $seen != *" $part "* ]] || die "--parts '$parts': part $part named twice"
+  seen+="$part "
+done
+[[ $seen != " " ]] || die "--parts '$parts': no part (accepted: 1, 2, 3, 4, separated by spaces)"
 out=${out:-$root/results/bench-liggghts/$(date +%Y%m%d-%H%M%S)}
+# LD_PRELOAD splits its list at spaces and colons: the plugin copy in OUT/bin must have a path without them.
+if [[ $parts == *[12]* && $out =~ [[:space:]:] ]]; then
+  die "--out '$out': parts 1 and 2 preload the plugin from OUT/bin, and LD_PRELOAD cannot take a path with a space or ':' (choose another directory, or --parts without 1 and 2)"
+fi
 mkdir -p "$out/logs"
 records=$out/records.tsv commands=$out/commands.txt
 : >"$records"
 : >"$commands"
+: >"$out/load.txt"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 for f in "$exe" "$plugin" "$stock"; do [[ -e $f ]] || { echo "run.sh: missing $f (build first)" >&2; exit 1; }; done
 # Benchmark private copies: the build directory is shared, and a rebuild during the run must not
@@ -91,14 +116,16 @@ bench() {
   esac
   cmd+=(-in "$here/in.bench" -log none -echo none -var cases "$root/cases" -var here "$here"
         -var n "$n" -var steps "$steps" "$@")
-  ((rep == 1)) && echo "part $part, $config: stdbuf -oL ${cmd[*]}" >>"$commands"
+  ((rep == 1)) && echo "part $part, $config: $(printf '%q ' stdbuf -oL "${cmd[@]}")" >>"$commands"
+  rm -f "$log" ${timefile:+"$timefile"}
   stdbuf -oL "${cmd[@]}" >"$log" 2>&1 || true
   local fields
-  fields=$(python3 "$here/summarise.py" parse "$log" "$steps" $timefile)
+  fields=$(python3 "$here/summarise.py" parse "$log" "$steps" ${timefile:+"$timefile"})
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$part" "$n" "$config" "$ref" "$rep" "$ranks" \
     "$(cut -f1 <<<"$fields")" "$steps" "$(cut -f2- <<<"$fields")" | sed "s|\$|\t$log|" >>"$records"
-  [[ $(cut -f9 <<<"$fields") == ok ]] || echo "run.sh: FAILED $config (part $part, rep $rep), see $log" >&2
+  [[ $(cut -f9 <<<"$fields") == ok ]] || { echo "run.sh: FAILED $config (part $part, rep $rep), see $log" >&2; failed=$((failed + 1)); }
 }
+failed=0
 loadavg() { echo "load average ($1): $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a "$out/load.txt" >&2; }
 
 sinter=(-var model sintering)
@@ -152,7 +179,6 @@ for part in $parts; do
         bench 4 "$n" "$steps" "$exp18" "$imp18" "$rep" 1 exe "${sinter[@]}" -var beta 1e18 -var dashpot off
         bench 4 "$n" "$steps" "explicit, stabilityCheck off, beta 1e18" "$exp18" "$rep" 1 exe "${sinter[@]}" -var beta 1e18 -var dashpot off -var check off
       done ;;
-    *) echo "run.sh: unknown part $part" >&2 ;;
   esac
   loadavg "part $part end"
 done
@@ -165,3 +191,7 @@ done
   python3 "$here/summarise.py" table "$records"
 } | tee "$out/summary.md"
 echo "(logs, records.tsv, commands.txt in $out)" >&2
+if ((failed)); then
+  echo "run.sh: $failed run(s) FAILED (left out of the medians and ratios; 'ok runs' in the tables)" >&2
+  exit 1
+fi

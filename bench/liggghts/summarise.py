@@ -109,7 +109,9 @@ def table(path):
             for config, rs in configs.items():
                 memory[config][int(n)] = rs
             continue
-        first = next(iter(configs.values()))[0]
+        # The heading's sphere count from a run that worked (a failed run has none).
+        runs = [r for rs in configs.values() for r in rs]
+        first = next((r for r in runs if r["status"] == "ok"), runs[0])
         print(f"### Part {part}: {titles.get(part, '')} ({first['atoms']} spheres, n = {n}, "
               f"{first['steps']} steps)\n")
         by_rep = {(c, r["rep"]): r for c, rs in configs.items() for r in rs}

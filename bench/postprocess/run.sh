@@ -18,22 +18,37 @@
 # sets up the reference and finds its pairs) and the mean of the later frames, the load average before
 # and after, and the ratios of the goals, also over the whole series (and from how many frames on the
 # whole run analyses no slower than it parses). The file stays in the page cache, so `cat` measures memory
-# bandwidth, not the disk.
+# bandwidth, not the disk. A series is written under a temporary name and renamed when complete, so an
+# interrupted generation is not taken for a series later. Exit status 2 for bad options, 1 if a run fails.
 set -euo pipefail
 
 build=build particles=1000000 frames=4 reps=5 work=/tmp/sinter-post-bench threads=() orders=(lattice random)
 gzip=0
-while getopts "b:n:f:r:w:t:o:z" opt; do
+usage() { sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//p}' "$0"; }
+die() { echo "run.sh: $*" >&2; exit 2; }
+whole() { # OPTION VALUE MIN WHAT
+  [[ $2 =~ ^[0-9]+$ && $2 -ge $3 ]] || die "-$1 '$2': $4 must be a whole number >= $3"
+}
+while getopts "b:n:f:r:w:t:o:zh" opt; do
   case $opt in
-    b) build=$OPTARG ;; n) particles=$OPTARG ;; f) frames=$OPTARG ;; r) reps=$OPTARG ;; w) work=$OPTARG ;;
-    t) threads=(--threads "$OPTARG") ;;
+    b) build=$OPTARG ;;
+    n) whole n "$OPTARG" 1 "the number of particles"; particles=$OPTARG ;;
+    f) whole f "$OPTARG" 2 "the number of frames (the later frames' times need a second one)"; frames=$OPTARG ;;
+    r) whole r "$OPTARG" 1 "the number of repetitions"; reps=$OPTARG ;;
+    w) [[ -n $OPTARG ]] || die "-w '': needs a directory"; work=$OPTARG ;;
+    t) whole t "$OPTARG" 1 "the number of threads"; threads=(--threads "$OPTARG") ;;
     o) case $OPTARG in both) orders=(lattice random) ;; all) orders=(lattice random inserted) ;;
-         *) orders=("$OPTARG") ;; esac ;;
+         lattice | random | inserted) orders=("$OPTARG") ;;
+         *) die "-o takes lattice, random, inserted, both or all, not '$OPTARG'" ;; esac ;;
     z) gzip=1 ;;
-    *) sed -n '2,21s/^# \{0,1\}//p' "$0" >&2; exit 2 ;;
+    h) usage; exit 0 ;;
+    *) usage >&2; exit 2 ;;
   esac
 done
-post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen
+shift $((OPTIND - 1))
+(($# == 0)) || die "unexpected argument '$1' (all settings are options; see -h)"
+post=$build/bin/sinter-post gen=$build/bin/sinter-post-gen tmp=""
+trap '[[ -z $tmp ]] || rm -rf "$tmp"' EXIT
 [[ -x $post && -x $gen ]] || { echo "run.sh: build first: cmake --build $build -j2 (need $post, $gen)" >&2; exit 1; }
 mkdir -p "$work"
 median() { tr ' ' '\n' | grep . | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
@@ -42,16 +57,31 @@ steps=("read+parse" "reference pairs" "map ids" "volume" "variance" "theta" "coo
 
 measure() { # ORDER
   local order=$1 dump=$work/series_${particles}_${frames}_$1.dump
-  [[ -s $dump ]] || { echo "generating $dump ..."; "$gen" "$particles" "$frames" "$dump" 0.99 "$order"; }
+  if [[ ! -s $dump ]]; then
+    echo "generating $dump ..."
+    tmp=$dump.part$$
+    "$gen" "$particles" "$frames" "$tmp" 0.99 "$order" || { echo "run.sh: sinter-post-gen failed (exit $?) on $tmp" >&2; exit 1; }
+    mv "$tmp" "$dump"
+    tmp=""
+  fi
   local per_frame_mb cat_samples="" load_start r step a b files=("$dump") reader=cat
   per_frame_mb=$(awk -v b="$(stat -c %s "$dump")" -v f="$frames" 'BEGIN {print b / f / 1e6}')
   if ((gzip)); then # one gzip file per frame, frame_0.dump.gz ...
     local dir=${dump%.dump}_gz
-    [[ -s $dir/frame_$((frames - 1)).dump.gz ]] || {
+    if [[ -d $dir ]]; then
+      for ((r = 0; r < frames; ++r)); do
+        [[ -s $dir/frame_$r.dump.gz && ! -e $dir/frame_$r.dump ]] ||
+          { echo "run.sh: $dir is incomplete (frame_$r.dump.gz; an interrupted compression): remove it" >&2; exit 1; }
+      done
+    fi
+    [[ -d $dir ]] || {
       echo "compressing $dump into $dir ..."
-      mkdir -p "$dir"
-      awk -v d="$dir" '/^ITEM: TIMESTEP/ {if (out) close(out); out = sprintf("%s/frame_%d.dump", d, n++)} {print > out}' "$dump"
-      gzip -6 -f "$dir"/frame_*.dump
+      tmp=$dir.part$$
+      rm -rf "$tmp" && mkdir -p "$tmp"
+      awk -v d="$tmp" '/^ITEM: TIMESTEP/ {if (out) close(out); out = sprintf("%s/frame_%d.dump", d, n++)} {print > out}' "$dump"
+      gzip -6 -f "$tmp"/frame_*.dump
+      mv "$tmp" "$dir"
+      tmp=""
     }
     files=() reader=zcat
     for ((r = 0; r < frames; ++r)); do files+=("$dir/frame_$r.dump.gz"); done
@@ -62,9 +92,13 @@ measure() { # ORDER
   for ((r = 0; r < reps; ++r)); do
     t0=$(date +%s.%N); "$reader" "${files[@]}" > /dev/null; t1=$(date +%s.%N)
     cat_samples+="$(awk -v a="$t0" -v b="$t1" -v f="$frames" 'BEGIN {print (b - a) / f}') "
-    "$post" "${files[@]}" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt"
+    "$post" "${files[@]}" --timing --csv "$work/out.csv" "${threads[@]}" 2> "$work/timing.txt" || {
+      echo "run.sh: sinter-post failed (exit $?) on the $order series:" >&2; cat "$work/timing.txt" >&2; exit 1; }
     for step in "${steps[@]}"; do
-      read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt")
+      a="" b=""
+      read -r a b < <(awk -v s="$step" 'index($0, "  " s " ") == 1 {print $(NF - 1), $NF}' "$work/timing.txt") || true
+      [[ $a =~ ^[0-9.]+$ && $b =~ ^[0-9.]+$ ]] ||
+        { echo "run.sh: no times of '$step' in sinter-post's --timing output ($work/timing.txt):" >&2; cat "$work/timing.txt" >&2; exit 1; }
       first[$step]+="$a " later[$step]+="$b "
     done
   done
@@ -98,7 +132,5 @@ measure() { # ORDER
 }
 
 for order in "${orders[@]}"; do
-  [[ $order == lattice || $order == random || $order == inserted ]] ||
-    { echo "run.sh: -o takes lattice, random, inserted, both or all, not '$order'" >&2; exit 2; }
   measure "$order"
 done

@@ -5,13 +5,27 @@
 # Schemes: explicit over a beta grid from its stability limit up (dt = 1 s), the per-contact implicit
 # dashpot and fix sinter/implicit (with and without neck averaging, which makes an isolated pair exact)
 # over a dt grid (beta = 1), fix sinter/implicit with fix sinter/adapt over neck tolerances. Writes OUT/two_spheres.tsv, OUT/two_spheres.md and OUT/two_spheres.png.
+# A run that fails other than by the expected refusals (explicit dashpot unstable, maxOverlapChange), or
+# whose output or check is missing, is a FAILED row; the script then exits 1 (2 for bad arguments).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+case ${1:-} in
+  -h | --help) sed -n '2,/^set -uo/p' "$0" | sed '$d'; exit 0 ;;
+  -*) echo "two_spheres.sh: unknown option '$1' (usage: two_spheres.sh [OUT])" >&2; exit 2 ;;
+esac
+(($# <= 1)) || { echo "two_spheres.sh: one output directory at most, got $# arguments: $* (usage: two_spheres.sh [OUT])" >&2; exit 2; }
+[[ $# == 0 || -n $1 ]] || { echo "two_spheres.sh: OUT '' is empty (usage: two_spheres.sh [OUT])" >&2; exit 2; }
 out=${1:-$root/results/trade}
-exe=$(realpath -e "${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}") || exit 1
-checker=$(realpath -e "${TWO_SPHERE_CHECK:-$root/build/bin/two_sphere_check}") || exit 1
-mkdir -p "$out/two_spheres" && out=$(cd "$out" && pwd) # (absolute: the runs write from OUT/two_spheres)
-cd "$out/two_spheres" || exit 2
+exe=$(realpath -e "${LIGGGHTS_SINTER:-$root/build/bin/liggghts-sinter}") || { echo "two_spheres.sh: no liggghts-sinter (LIGGGHTS_SINTER or build/bin)" >&2; exit 1; }
+checker=$(realpath -e "${TWO_SPHERE_CHECK:-$root/build/bin/two_sphere_check}") || { echo "two_spheres.sh: no two_sphere_check (TWO_SPHERE_CHECK or build/bin)" >&2; exit 1; }
+mkdir -p "$out/two_spheres" && out=$(cd "$out" && pwd) || exit 1 # (absolute: the runs write from OUT/two_spheres)
+cd "$out/two_spheres" || exit 1
+failed=0
+fail_row() { # LABEL WALL WHY
+  printf '%s\tFAILED: %s\t\t\t%s\t\t\n' "$1" "$3" "$2" >>"$out/two_spheres.tsv"
+  echo "two_spheres.sh: FAILED $1: $3" >&2
+  failed=$((failed + 1))
+}
 common=(radius1 22e-6 radius2 22e-6 temperature 1323.15 h0 0.01)
 tend=3e5
 
@@ -38,6 +52,8 @@ for config in "${configs[@]}"; do
     shift 2
   done
   name=$(tr ' =' '__' <<<"$label")
+  # This run's own files only, so that nothing of an earlier run is read as this one's.
+  rm -f "$name.log" "$name.csv" "$name.screen"
   start=$(date +%s.%N)
   stdbuf -oL "$exe" -in "$root/cases/two_spheres/in.two_spheres" -log "$name.log" -var cases "$root/cases" \
     -var out "$name.csv" -var tend "$tend" "${vars[@]}" >"$name.screen" 2>&1
@@ -45,14 +61,26 @@ for config in "${configs[@]}"; do
   wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.3f", e - s }')
   if ((status != 0)); then
     reason=$(grep -m1 -Eo 'explicit [a-z]+ dashpot unstable|would change by [0-9.e+]+' "$name.screen")
-    printf '%s\trefused: %s\t\t\t%s\t\t\n' "$label" "$reason" "$wall" >>"$out/two_spheres.tsv"
+    if [[ -n $reason ]]; then
+      printf '%s\trefused: %s\t\t\t%s\t\t\n' "$label" "$reason" "$wall" >>"$out/two_spheres.tsv"
+    else
+      fail_row "$label" "$wall" "exit status $status, see $out/two_spheres/$name.screen"
+    fi
     continue
   fi
   # Last thermo row: step time dt h vn cgIterations forceEvaluations.
-  read -r steps evaluations < <(awk '$1 ~ /^[0-9]+$/ && NF == 7 { s = $1; f = $7 } END { print s, f }' "$name.log")
-  verdict=$("$checker" --csv "$name.csv" "${checks[@]}" --max-final-tolerance 1e300 --min-rows 20 2>/dev/null | tail -1)
+  read -r steps evaluations < <(awk '$1 ~ /^[0-9]+$/ && NF == 7 { s = $1; f = $7 } END { print s, f }' "$name.log" 2>/dev/null)
+  verdict=$("$checker" --csv "$name.csv" "${checks[@]}" --max-final-tolerance 1e300 --min-rows 20 2>&1 | tail -1)
   max_error=$(grep -Eo 'max relative error [0-9.e+-]+' <<<"$verdict" | awk '{ print $4 }')
   final_error=$(grep -Eo 'final relative error [0-9.e+-]+' <<<"$verdict" | awk '{ print $4 }')
+  if [[ -z ${steps:-} || -z ${evaluations:-} ]]; then
+    fail_row "$label" "$wall" "exit status 0 but no thermo rows in $out/two_spheres/$name.log"
+    continue
+  fi
+  if [[ -z $max_error || -z $final_error ]]; then
+    fail_row "$label" "$wall" "two_sphere_check: ${verdict:-no output} ($out/two_spheres/$name.csv)"
+    continue
+  fi
   printf '%s\tok\t%s\t%s\t%s\t%s\t%s\n' "$label" "$steps" "$evaluations" "$wall" "$max_error" "$final_error" >>"$out/two_spheres.tsv"
 done
 
@@ -67,7 +95,7 @@ for scheme in explicit implicit "quasistatic-no-averaging" "quasistatic adaptive
   awk -F'\t' -v s="$scheme" 'index($1, s) == 1 && $2 == "ok" && $6 > 0 { print $4, $6 }' "$out/two_spheres.tsv" \
     >"series_$(tr ' ' '_' <<<"$scheme").dat"
 done
-gnuplot <<GNUPLOT
+gnuplot <<GNUPLOT || { echo "two_spheres.sh: gnuplot failed: no $out/two_spheres.png" >&2; failed=$((failed + 1)); }
 set terminal pngcairo size 1000,650 enhanced
 set output "$out/two_spheres.png"
 set logscale xy
@@ -84,3 +112,7 @@ plot "series_explicit.dat" using 1:2 with linespoints title "explicit, beta grid
      "series_quasistatic_adaptive.dat" using 1:2 with linespoints title "sinter/implicit (neck averaging) + sinter/adapt: exact to round-off"
 GNUPLOT
 cat "$out/two_spheres.md"
+if ((failed)); then
+  echo "two_spheres.sh: $failed failure(s), see the FAILED rows of $out/two_spheres.md" >&2
+  exit 1
+fi

@@ -43,3 +43,10 @@ set_tests_properties(cases_logged_times PROPERTIES LABELS cases)
 add_test(NAME cases_sweep_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_errors.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_errors)
 set_tests_properties(cases_sweep_errors PROPERTIES LABELS cases TIMEOUT 60)
+# The benchmark drivers (bench/liggghts/run.sh, bench/trade/two_spheres.sh and system1.sh,
+# bench/postprocess/run.sh) with stand-in programs: bad options refused (exit 2), failed, killed and silent
+# runs reported (exit 1) and left out of the tables, no earlier run's results or partial series reused,
+# relative and spaced paths (seconds).
+add_test(NAME cases_bench_errors
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_errors.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bench_errors)
+set_tests_properties(cases_bench_errors PROPERTIES LABELS cases TIMEOUT 60)
