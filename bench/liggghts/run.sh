@@ -62,20 +62,26 @@ out=${out:-$root/results/bench-liggghts/$(date +%Y%m%d-%H%M%S)}
 if [[ $parts == *[12]* && $out =~ [[:space:]:] ]]; then
   die "--out '$out': parts 1 and 2 preload the plugin from OUT/bin, and LD_PRELOAD cannot take a path with a space or ':' (choose another directory, or --parts without 1 and 2)"
 fi
+# The programs (the plugin and the stock LIGGGHTS only for parts 1 and 2), before anything is written.
+[[ -x $exe ]] || { echo "run.sh: no liggghts-sinter at $exe (build first, or set LIGGGHTS_SINTER)" >&2; exit 1; }
+if [[ $parts == *[12]* ]]; then
+  [[ -f $plugin ]] || { echo "run.sh: no plugin at $plugin (build first, or set SINTER_PLUGIN)" >&2; exit 1; }
+  [[ -x $stock ]] || { echo "run.sh: no stock LIGGGHTS at $stock (set LIGGGHTS)" >&2; exit 1; }
+fi
 mkdir -p "$out/logs"
 records=$out/records.tsv commands=$out/commands.txt
 : >"$records"
 : >"$commands"
 : >"$out/load.txt"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-for f in "$exe" "$plugin" "$stock"; do [[ -e $f ]] || { echo "run.sh: missing $f (build first)" >&2; exit 1; }; done
 # Benchmark private copies: the build directory is shared, and a rebuild during the run must not
 # change the code under test.
 mkdir -p "$out/bin"
-cp "$exe" "$out/bin/liggghts-sinter" && cp "$plugin" "$out/bin/libliggghts_sintering.so"
+cp "$exe" "$out/bin/liggghts-sinter"
+[[ ! -f $plugin ]] || cp "$plugin" "$out/bin/libliggghts_sintering.so"
 {
   echo "liggghts-sinter: $exe, sha256 $(sha256sum "$exe" | cut -c1-16), built $(date -u -r "$exe" '+%F %T UTC')"
-  echo "plugin: $plugin, sha256 $(sha256sum "$plugin" | cut -c1-16)"
+  [[ ! -f $plugin ]] || echo "plugin: $plugin, sha256 $(sha256sum "$plugin" | cut -c1-16)"
   echo "stock: $stock ($(dpkg-query -W -f='${Package} ${Version}' liggghts 2>/dev/null || echo unknown))"
   echo "repository: $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 } | tee "$out/binaries.txt" >&2
@@ -121,8 +127,8 @@ bench() {
   stdbuf -oL "${cmd[@]}" >"$log" 2>&1 || true
   local fields
   fields=$(python3 "$here/summarise.py" parse "$log" "$steps" ${timefile:+"$timefile"})
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$part" "$n" "$config" "$ref" "$rep" "$ranks" \
-    "$(cut -f1 <<<"$fields")" "$steps" "$(cut -f2- <<<"$fields")" | sed "s|\$|\t$log|" >>"$records"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$part" "$n" "$config" "$ref" "$rep" "$ranks" \
+    "$(cut -f1 <<<"$fields")" "$steps" "$(cut -f2- <<<"$fields")" "$log" >>"$records"
   [[ $(cut -f9 <<<"$fields") == ok ]] || { echo "run.sh: FAILED $config (part $part, rep $rep), see $log" >&2; failed=$((failed + 1)); }
 }
 failed=0

@@ -54,10 +54,12 @@ cp "$exe" "$work/liggghts-sinter" || exit 1
 exe=$work/liggghts-sinter
 failed=0
 
+fixed=(-var checkEvery 20 -var vtkEvery 100000000 -var maxSteps 100000000) # every run's
 run() { # name, then -var pairs
   local name=$1
   shift
-  if [[ -f $work/$name/summary.txt && $(cat "$work/$name.settings" 2>/dev/null) == "$*" ]]; then
+  local settings="${fixed[*]} $*" # what the reuse of a finished run compares
+  if [[ -f $work/$name/summary.txt && $(cat "$work/$name.settings" 2>/dev/null) == "$settings" ]]; then
     echo "system1.sh: $name: kept from an earlier invocation ($work/$name)" >&2
     return 0
   fi
@@ -65,12 +67,12 @@ run() { # name, then -var pairs
   local start status
   start=$(date +%s.%N)
   (cd "$root" && stdbuf -oL "$exe" -in cases/system1/in.system1 -var stage sinter -var packfile "$work/pack.restart" \
-    -var out "$work/$name" -var endDensification "$end" -var checkEvery 20 -var vtkEvery 100000000 -var maxSteps 100000000 \
+    -var out "$work/$name" -var endDensification "$end" "${fixed[@]}" \
     -log "$work/$name.log" "$@" >"$work/$name.screen" 2>&1)
   status=$?
   awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.2f\n", e - s }' >"$work/$name.wall"
   ((status == 0)) && [[ ! -f $work/$name/summary.txt ]] && { echo "ERROR (system1.sh): exit status 0 but no $work/$name/summary.txt" >>"$work/$name.screen"; status=1; }
-  ((status == 0)) && echo "$*" >"$work/$name.settings"
+  ((status == 0)) && echo "$settings" >"$work/$name.settings"
   return $status
 }
 
