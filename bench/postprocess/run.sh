@@ -121,10 +121,13 @@ measure() { # ORDER
     printf '  %-26s %12.4f %14.4f %10s\n' "$step" "$f" "$l" "$mbs"
   done
   awk -v c="$cat_time" -v p="$parse" -v a="$analysis" -v p1="$parse1" -v r1="$reference1" -v a1="$analysis1" -v n="$frames" 'BEGIN {
+    # The goals per frame of the series: its times over its frames, the reference set-up of the first frame
+    # (once per series) included; the later frames and the first one are also given alone.
+    printf "  series of %d frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", n, c * n / (p1 + (n - 1) * p)
+    printf "  series of %d frames: analysis / parse = %.3f (goal <= 1)\n", n, (r1 + a1 + (n - 1) * a) / (p1 + (n - 1) * p)
     printf "  later frames: parse speed / raw read speed = %.3f (goal >= 0.333)\n", c / p
     printf "  later frames: analysis time / parse time   = %.3f (goal <= 1)\n", a / p
-    printf "  first frame: (reference pairs + analysis) / parse time = %.3f (goal <= 1)\n", (r1 + a1) / p1
-    printf "  whole series of %d frames: analysis / parse = %.3f\n", n, (r1 + a1 + (n - 1) * a) / (p1 + (n - 1) * p)
+    printf "  first frame alone: (reference pairs + analysis) / parse time = %.3f (the set-up is once per series)\n", (r1 + a1) / p1
     # The series length from which the whole run analyses no slower than it parses, with these times.
     if (r1 + a1 <= p1) printf "  whole series: analysis <= parse from 1 frame on\n"
     else if (a < p) printf "  whole series: analysis <= parse from %d frames on\n", 1 + int((r1 + a1 - p1) / (p - a) + 0.999999)

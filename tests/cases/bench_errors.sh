@@ -203,6 +203,8 @@ expect 1 "$work/p2.log" "fake-post: unexpected end of file"
 FAKE_POST_NOSTEP=theta run "$work/p3.log" "$pp" "${p[@]}"
 expect 1 "$work/p3.log" "no times of 'theta'"
 run "$work/p4.log" "$pp" "${p[@]}"
-expect 0 "$work/p4.log" "first frame: (reference pairs + analysis) / parse time = 2.200 (goal <= 1)"
+expect 0 "$work/p4.log" "first frame alone: (reference pairs + analysis) / parse time = 2.200 (the set-up is once per series)"
 grep -qF "later frames: analysis time / parse time   = 0.600" "$work/p4.log" || { cat "$work/p4.log"; fail "later-frame ratio"; }
+# per frame of the series, the set-up included: (0.020 + 0.002 + 0.003) / (0.010 + 0.005)
+grep -qF "series of 2 frames: analysis / parse = 1.667 (goal <= 1)" "$work/p4.log" || { cat "$work/p4.log"; fail "series ratio"; }
 echo "bench_errors: all checks passed"
