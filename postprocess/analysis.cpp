@@ -380,7 +380,7 @@ bool counts_up_from(const std::int64_t *ids, std::size_t n, std::int64_t first, 
 
 } // namespace
 
-void FileIds::assign(const std::vector<std::int64_t> &ids, unsigned threads) {
+void FileIds::assign(const UninitialisedVector<std::int64_t> &ids, unsigned threads) {
   size_ = ids.size();
   first_ = ids.empty() ? 0 : ids.front();
   copy_.clear();
@@ -398,7 +398,7 @@ std::int64_t FileIds::operator[](std::size_t k) const {
   return consecutive() ? static_cast<std::int64_t>(static_cast<std::uint64_t>(first_) + k) : copy_[k];
 }
 
-bool FileIds::same(const std::vector<std::int64_t> &ids, unsigned threads) const {
+bool FileIds::same(const UninitialisedVector<std::int64_t> &ids, unsigned threads) const {
   if (ids.size() != size_)
     return false;
   // Consecutive: the ends first, which tell most other orders at once.

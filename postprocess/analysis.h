@@ -81,12 +81,12 @@ private:
 // numbers atoms 1..N and writes them so with dump_modify sort id).
 class FileIds {
 public:
-  void assign(const std::vector<std::int64_t> &ids, unsigned threads);
+  void assign(const UninitialisedVector<std::int64_t> &ids, unsigned threads);
   std::int64_t operator[](std::size_t k) const;
   bool consecutive() const { return copy_.empty(); }
   std::int64_t first() const { return first_; }
   // Whether `ids` are these, in the same order.
-  bool same(const std::vector<std::int64_t> &ids, unsigned threads) const;
+  bool same(const UninitialisedVector<std::int64_t> &ids, unsigned threads) const;
 
 private:
   std::int64_t first_ = 0;

@@ -1,6 +1,8 @@
 // One frame of a particle dump, as plain arrays (no framework types).
 #pragma once
 
+#include "uninitialised.h"
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -53,10 +55,12 @@ struct Frame {
   std::size_t step_line = 0;  // and of its step
   std::int64_t step = 0;
   std::optional<Box> box;
-  std::vector<std::int64_t> id;
-  std::vector<double> x, y, z; // unwrapped when `unwrapped` is true
-  std::vector<double> radius;
-  std::vector<int> type; // empty when the dump has no type column
+  // The readers fill every entry: resize() leaves new ones uninitialised (the first frame's pages are
+  // then first touched by the threads that parse into them, not zeroed on one thread before).
+  UninitialisedVector<std::int64_t> id;
+  UninitialisedVector<double> x, y, z; // unwrapped when `unwrapped` is true
+  UninitialisedVector<double> radius;
+  UninitialisedVector<int> type; // empty when the dump has no type column
   // False when the box is periodic but the dump has neither xu/yu/zu nor ix/iy/iz along some periodic
   // direction: displacements then use the minimum image.
   bool unwrapped = true;

@@ -296,7 +296,7 @@ TEST(SingleMovedParticle, PerParticleFields) {
   ParticleFields f;
   StepTimes times;
   a.analyse(moved, &f, times);
-  EXPECT_EQ(f.id, (std::vector<std::int64_t>{1, 2, 3, 4}));
+  EXPECT_EQ(plain(f.id), (std::vector<std::int64_t>{1, 2, 3, 4}));
   EXPECT_EQ(f.coordination, (std::vector<int>{0, 1, 1, 0}));
   EXPECT_EQ(f.displacement, (std::vector<double>{0, 0, 0, 2, 2, 0, 0, 0, 0, 0, 0, 0}));
   EXPECT_TRUE(std::isnan(f.theta_deg[0]));
@@ -803,7 +803,7 @@ TEST(Analysis, MeasuresAreTheSameAtEveryLengthScaleTheReadersAccept) {
   for (std::size_t i = 0; i < later.size(); ++i)
     later.x[i] += noise(rng), later.y[i] += noise(rng), later.z[i] += noise(rng);
   const auto scaled = [](Frame f, double s) {
-    for (std::vector<double> *values : {&f.x, &f.y, &f.z, &f.radius})
+    for (UninitialisedVector<double> *values : {&f.x, &f.y, &f.z, &f.radius})
       for (double &v : *values)
         v *= s;
     f.box.reset();
@@ -885,7 +885,7 @@ TEST(FileIds, KeepsOnlyTheFirstOfIdsThatCountUpByOne) {
   for (const std::int64_t first :
        {std::int64_t{1}, std::int64_t{-5}, INT64_MAX - static_cast<std::int64_t>(n - 1)})
     for (unsigned threads : {1u, 2u, 3u}) {
-      std::vector<std::int64_t> ids(n); // first + k (std::iota would overflow one past INT64_MAX)
+      UninitialisedVector<std::int64_t> ids(n); // first + k (std::iota would overflow one past INT64_MAX)
       for (std::size_t k = 0; k < n; ++k)
         ids[k] = first + static_cast<std::int64_t>(k);
       FileIds file_ids;
@@ -894,12 +894,12 @@ TEST(FileIds, KeepsOnlyTheFirstOfIdsThatCountUpByOne) {
       EXPECT_EQ(file_ids.first(), first);
       EXPECT_EQ(file_ids[n - 1], ids[n - 1]);
       EXPECT_TRUE(file_ids.same(ids, threads));
-      std::vector<std::int64_t> other(ids);
+      UninitialisedVector<std::int64_t> other(ids);
       std::swap(other[n / 2], other[n / 2 + 1]);
       EXPECT_FALSE(file_ids.same(other, threads));
-      EXPECT_FALSE(file_ids.same(std::vector<std::int64_t>(ids.begin(), ids.end() - 1), threads));
+      EXPECT_FALSE(file_ids.same(UninitialisedVector<std::int64_t>(ids.begin(), ids.end() - 1), threads));
       for (const std::size_t k : {std::size_t{0}, n / 2, n - 1}) {
-        std::vector<std::int64_t> broken(ids);
+        UninitialisedVector<std::int64_t> broken(ids);
         broken[k] = 0;
         FileIds copied;
         copied.assign(broken, threads);
@@ -1272,6 +1272,7 @@ TEST(Neighbours, SearchCellsOrderThePointsByCellAndKeepCellsTogether) {
   std::uniform_real_distribution<double> inside(0.05, 0.95);
   Frame f;
   f.resize(5000);
+  f.x[0] = f.y[0] = f.z[0] = 0;
   for (std::size_t i = 1; i < f.size(); ++i)
     f.x[i] = (cell(rng) + inside(rng)) / 4, f.y[i] = cell(rng) + inside(rng),
     f.z[i] = cell(rng) + inside(rng);

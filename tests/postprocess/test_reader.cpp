@@ -321,12 +321,12 @@ TEST(TextReader, ReadsOneFrameByColumnNames) {
   const Frame &f = frames[0];
   EXPECT_EQ(f.step, 100);
   EXPECT_EQ(f.source, "mem");
-  EXPECT_EQ(f.id, (std::vector<std::int64_t>{7, 3}));
-  EXPECT_EQ(f.type, (std::vector<int>{1, 2}));
-  EXPECT_EQ(f.x, (std::vector<double>{1.5, 4}));
-  EXPECT_EQ(f.y, (std::vector<double>{2.5, 5}));
-  EXPECT_EQ(f.z, (std::vector<double>{3.5, 6}));
-  EXPECT_EQ(f.radius, (std::vector<double>{0.5, 0.25}));
+  EXPECT_EQ(plain(f.id), (std::vector<std::int64_t>{7, 3}));
+  EXPECT_EQ(plain(f.type), (std::vector<int>{1, 2}));
+  EXPECT_EQ(plain(f.x), (std::vector<double>{1.5, 4}));
+  EXPECT_EQ(plain(f.y), (std::vector<double>{2.5, 5}));
+  EXPECT_EQ(plain(f.z), (std::vector<double>{3.5, 6}));
+  EXPECT_EQ(plain(f.radius), (std::vector<double>{0.5, 0.25}));
   ASSERT_TRUE(f.box.has_value());
   EXPECT_FALSE(f.box->any_periodic());
   EXPECT_EQ(f.box->volume(), 1000);
@@ -514,8 +514,8 @@ TEST(TextReader, SkipsUnknownSectionsAndReadsManyFramesAndOldBoxHeaders) {
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[0].step, 100);
   EXPECT_EQ(frames[1].step, 200);
-  EXPECT_EQ(frames[1].id, (std::vector<std::int64_t>{9}));
-  EXPECT_EQ(frames[1].radius, (std::vector<double>{2}));
+  EXPECT_EQ(plain(frames[1].id), (std::vector<std::int64_t>{9}));
+  EXPECT_EQ(plain(frames[1].radius), (std::vector<double>{2}));
   EXPECT_TRUE(frames[1].type.empty());
   EXPECT_FALSE(frames[1].box->any_periodic());
   // An old triclinic header, without flags: the tilted cell's bounding box, nothing periodic.
@@ -1038,18 +1038,18 @@ TEST(Series, ReadsTheTypeColumnOnlyWhenAsked) {
   Frame g;
   FrameSeries all({path});
   ASSERT_TRUE(all.next(g));
-  EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
+  EXPECT_EQ(plain(g.type), (std::vector<int>{3, 4}));
   EXPECT_EQ(error_of([&] { all.next(g); }),
             path + ":13: bad value 'abc' in column 2 (type; accepted: an integer from -2147483648 to "
                    "2147483647): '1 abc 0 0 0 1'");
   FrameSeries first_only({path});
   ASSERT_TRUE(first_only.next(g));
-  EXPECT_EQ(g.type, (std::vector<int>{3, 4}));
+  EXPECT_EQ(plain(g.type), (std::vector<int>{3, 4}));
   first_only.read_types(false);
   ASSERT_TRUE(first_only.next(g));
   EXPECT_EQ(g.step, 5);
   EXPECT_TRUE(g.type.empty());
-  EXPECT_EQ(g.x, (std::vector<double>{0, 1}));
+  EXPECT_EQ(plain(g.x), (std::vector<double>{0, 1}));
   FrameSeries none({path});
   none.read_types(false);
   for (int frame = 0; frame < 2; ++frame) {

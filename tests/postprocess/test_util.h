@@ -22,6 +22,11 @@ std::string read_file(const std::filesystem::path &path);
 std::vector<Frame> read_text_file(const std::string &path);
 std::vector<Frame> read_text(const std::string &text);
 
+// The values of a frame's array (which leaves new entries uninitialised) as a plain vector, to compare.
+template <class T, class Allocator> std::vector<T> plain(const std::vector<T, Allocator> &values) {
+  return {values.begin(), values.end()};
+}
+
 // The message of the InputError that `f` throws (fails the test when it throws none).
 template <class F> std::string error_of(F &&f) {
   try {

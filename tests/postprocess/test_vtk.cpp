@@ -107,11 +107,11 @@ TEST(VtkReader, ReadsEverySectionOfALegacyFile) {
     write_file(path, points + body);
     Frame v;
     read_vtk_frame(path, v);
-    EXPECT_EQ(v.id, (std::vector<std::int64_t>{7, 8, 9})) << path;
-    EXPECT_EQ(v.radius, (std::vector<double>{0.5, 0.75, 1})) << path;
-    EXPECT_EQ(v.type, (std::vector<int>{2, 1, 2})) << path;
-    EXPECT_EQ(v.x, (std::vector<double>{0, 1.5, 0})) << path;
-    EXPECT_EQ(v.y, (std::vector<double>{0, 0, 2})) << path;
+    EXPECT_EQ(plain(v.id), (std::vector<std::int64_t>{7, 8, 9})) << path;
+    EXPECT_EQ(plain(v.radius), (std::vector<double>{0.5, 0.75, 1})) << path;
+    EXPECT_EQ(plain(v.type), (std::vector<int>{2, 1, 2})) << path;
+    EXPECT_EQ(plain(v.x), (std::vector<double>{0, 1.5, 0})) << path;
+    EXPECT_EQ(plain(v.y), (std::vector<double>{0, 0, 2})) << path;
   }
 }
 
