@@ -632,7 +632,7 @@ std::size_t count_lines(const char *first, const char *last) {
 // A block is split on `threads` threads at line starts. Thread k > 0 first counts the lines of part
 // k - 1, so that it knows the row of its first line from those counts, while thread 0 already parses.
 void read_atoms(LineReader &lines, const Layout &layout, std::size_t n, Frame &frame, unsigned threads,
-                std::array<std::vector<int>, 3> &image) {
+                std::array<UninitialisedVector<int>, 3> &image) {
   const auto reserve = [&](std::size_t size) {
     frame.resize(size);
     frame.type.resize(layout.has_type ? size : 0);

@@ -25,8 +25,8 @@ private:
   LineReader lines_;
   unsigned threads_;
   bool read_types_ = true;
-  std::array<std::vector<int>, 3> image_; // image flags of the atoms being read
-  std::int64_t atoms_announced_ = -1;     // by the frame read last; -1 before the first
+  std::array<UninitialisedVector<int>, 3> image_; // image flags of the atoms being read (all filled)
+  std::int64_t atoms_announced_ = -1;             // by the frame read last; -1 before the first
 };
 
 } // namespace sinter
