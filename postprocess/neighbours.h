@@ -30,7 +30,7 @@ struct Points {
 // neighbour[first[i]] to neighbour[first[i + 1] - 1], in the order the search met them (which depends on
 // the points only, not on the number of threads).
 struct NeighbourLists {
-  std::vector<std::uint32_t> first;             // n + 1 offsets (none for no particles)
+  UninitialisedVector<std::uint32_t> first;     // n + 1 offsets (none for no particles), all set
   UninitialisedVector<std::uint32_t> neighbour; // one entry per pair
 
   std::size_t particles() const { return first.empty() ? 0 : first.size() - 1; }
