@@ -237,7 +237,9 @@ int run(int argc, char **argv) {
   sinter::AnalysisOptions options;
   bool timing = false;
   options.threads = std::max(1u, std::thread::hardware_concurrency());
-  app.add_option("DUMP", dumps, "dump files in step order (/dev/stdin for standard input)")->required();
+  // Required, but checked after the parse: an unknown option (a DUMP named "-x.dump", which needs "--"
+  // or "./") is then named as such rather than reported as a missing DUMP.
+  app.add_option("DUMP", dumps, "dump files in step order (/dev/stdin for standard input)");
   app.add_option("--csv", csv_path, "write the per-frame CSV to FILE ('-': standard output)")
       ->type_name("FILE");
   app.add_option("--vtk", vtk_dir, "write DIR/sinter_STEP.vtp per frame and DIR/sinter.pvd")
@@ -269,6 +271,10 @@ int run(int argc, char **argv) {
   } catch (const CLI::ParseError &e) {
     // CLI11 prints the message (--help: the help); a bad command line exits with status 2.
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (dumps.empty()) {
+    std::cerr << "DUMP is required\nRun with --help for more information.\n";
+    return 2;
   }
   if (const std::string clash = overwritten_input(dumps, csv_path, vtk_dir); !clash.empty()) {
     std::cerr << clash << "\nRun with --help for more information.\n";

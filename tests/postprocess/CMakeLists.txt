@@ -112,6 +112,10 @@ cli_test(intersect "${corpus}/liggghts_head.dump|${data}/liggghts_periodic.dump|
          "-DSTDOUT=\n0,,20,0,[^\n]*\n500,,20,[^\n]*\n1000,,20,[^\n]*\n1500,,20,"
          "-DSTDERR=1 frame skipped for repeating the step before \\(the first: [^\n]*liggghts_periodic.dump:2: step 0\\)")
 # A bad command line: the option, the value and what is accepted; exit status 2.
+# No DUMP at all, and an unknown option in place of one (a file named "-x.dump" needs "--" or "./"):
+# each named as what it is.
+cli_test(no_dump "--csv|x.csv" -DFAIL=1 -DSTATUS=2 "-DSTDERR=^DUMP is required\nRun with --help")
+cli_test(dash_dump "-dash.dump" -DFAIL=1 -DSTATUS=2 "-DSTDERR=^The following argument was not expected: -dash.dump")
 cli_test(bad_volume "${corpus}/simple.dump|--volume|cube" -DFAIL=1 -DSTATUS=2
          "-DSTDERR=--volume: 'cube' is not a volume method \\(accepted: gyration, hull, box\\)")
 cli_test(volume_by_number "${corpus}/simple.dump|--volume|1" -DFAIL=1 -DSTATUS=2
