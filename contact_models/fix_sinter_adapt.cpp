@@ -6,6 +6,7 @@
 #include <string>
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
@@ -72,6 +73,7 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   size_vector = 3;
   global_freq = 1;
   extvector = 0;
+  comm_forward = 3; // the velocities, for the ghosts of largestNeckRate
 }
 
 int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP | FixConst::PRE_FORCE; }
@@ -132,6 +134,10 @@ double FixSinterAdapt::largestSpeedPerRadius() {
 }
 
 void FixSinterAdapt::end_of_step() {
+  // The ghosts' velocities are those communicated after initial_integrate: with fix nve/sphere the half-step
+  // ones, while the owners' are now the full-step ones. A contact with a ghost (across a processor boundary
+  // or a periodic one) had mixed the two, so that the time step differed between 1 and 2 ranks.
+  comm->forward_comm_fix(this);
   const double rate = largestNeckRate();
   last_change_ = rate * update->dt;
   double dt = rate > 0.0 ? neck_change_ / rate : dt_max_;
@@ -158,6 +164,21 @@ double FixSinterAdapt::boundedStep(double dt) const {
 void FixSinterAdapt::useStep(double dt) {
   if (dt != update->dt)
     setTimeStep(lmp, dt, false);
+}
+
+int FixSinterAdapt::pack_comm(int n, int *list, double *buf, int, int *) {
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d)
+      buf[m++] = atom->v[list[k]][d];
+  return 3;
+}
+
+void FixSinterAdapt::unpack_comm(int n, int first, double *buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int d = 0; d < 3; ++d)
+      atom->v[i][d] = buf[m++];
 }
 
 double FixSinterAdapt::compute_vector(int index) {

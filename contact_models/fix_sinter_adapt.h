@@ -34,6 +34,8 @@ public:
   void addWallContact(const WallContact &contact) override { wall_contacts_.push_back(contact); }
   void end_of_step() override;
   double compute_vector(int index) override;
+  int pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc) override;
+  void unpack_comm(int n, int first, double *buf) override;
 
 private:
   // dt within [dtMin, dtMax], and ending by `until` (dtMin past it).

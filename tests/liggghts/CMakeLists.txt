@@ -260,6 +260,10 @@ function(lattice_test name mode)
 endfunction()
 lattice_test(mpi_implicit mpi)
 lattice_test(mpi_explicit mpi -var integrator explicit -var beta 1e18)
+# fix sinter/adapt with fix nve/sphere: the neck rates of contacts with ghost atoms had used the ghosts'
+# half-step velocities against the owners' full-step ones, so 2 ranks chose other time steps (positions
+# 5e-4 apart after 100 steps).
+lattice_test(mpi_adapt mpi -var dt 0.1 -var extra ${CMAKE_CURRENT_SOURCE_DIR}/lattice_adapt.in)
 lattice_test(quasistatic_ranks solver -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10)
 lattice_test(quasistatic_wall_ranks walls -var integrator quasistatic -var beta 1e12 -var dt 1 -var nsteps 10
              -var extra ${CMAKE_CURRENT_SOURCE_DIR}/lattice_wall.in)
