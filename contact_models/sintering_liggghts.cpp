@@ -68,16 +68,33 @@ void Parameters::rejectOtherShape(const ParameterSpec &spec, const char *caller)
   // Without a length (0, 0): a matrix smaller than the types is found too.
   for (const char *shape : {"scalar", "vector", "matrix", "peratomtype", "peratomtypepair"}) {
     const bool expected = std::string(shape) == (scalar ? "scalar" : "peratomtypepair");
-    if (!expected && modify->find_fix_property(spec.name, "property/global", shape, 0, 0, caller, false)) {
-      std::ostringstream out;
-      out << caller << ": property " << spec.name << " has another shape than "
-          << (scalar ? "a scalar: 'fix ID all property/global "
-                     : "per atom type pair: 'fix ID all property/global ")
-          << spec.name << (scalar ? " scalar VALUE'" : " peratomtypepair NTYPES V11 V12 ... VNN'")
-          << " (found as a " << shape << ")";
-      error->all(FLERR, out.str().c_str());
-    }
+    if (expected)
+      continue;
+    Fix *found = modify->find_fix_property(spec.name, "property/global", shape, 0, 0, caller, false);
+    if (!found)
+      continue;
+    // A per-type-pair matrix of another size than the atom types (it had been called another shape).
+    if (!scalar && std::string(shape) == "matrix")
+      rejectMatrixSize(spec, found, caller);
+    std::ostringstream out;
+    out << caller << ": property " << spec.name << " has another shape than "
+        << (scalar ? "a scalar: 'fix ID all property/global "
+                   : "per atom type pair: 'fix ID all property/global ")
+        << spec.name << (scalar ? " scalar VALUE'" : " peratomtypepair NTYPES V11 V12 ... VNN'")
+        << " (found as a " << shape << ")";
+    error->all(FLERR, out.str().c_str());
   }
+}
+
+void Parameters::rejectMatrixSize(const ParameterSpec &spec, const Fix *fix, const char *caller) {
+  const int ntypes = atom->ntypes;
+  std::ostringstream out;
+  out << caller << ": property " << spec.name << " is a " << fix->size_array_rows << "x"
+      << fix->size_array_cols << " matrix, but there are " << ntypes
+      << " atom types: it needs one value per pair of types, 'fix ID all "
+      << "property/global " << spec.name << " peratomtypepair " << ntypes << " V11 V12 ... V" << ntypes
+      << ntypes << "' (" << ntypes * ntypes << " values, symmetric)";
+  error->all(FLERR, out.str().c_str());
 }
 
 double Parameters::readPairValue(const ParameterSpec &spec, int itype, int jtype, const char *caller) {
@@ -88,6 +105,10 @@ double Parameters::readPairValue(const ParameterSpec &spec, int itype, int jtype
     rejectOtherShape(spec, caller);
     error->all(FLERR, missingMessage(spec, caller).c_str());
   }
+  // LIGGGHTS finds a `matrix` of enough rows but too few columns too (and stopped reading it, naming no
+  // property).
+  if (fix->size_array_rows < ntypes || fix->size_array_cols < ntypes)
+    rejectMatrixSize(spec, fix, caller);
   const double value = fix->compute_array(itype - 1, jtype - 1);
   requireValid(error, spec, value, caller,
                " for atom types " + std::to_string(itype) + " " + std::to_string(jtype));

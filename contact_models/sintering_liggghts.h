@@ -23,6 +23,7 @@
 #include "update.h"
 
 namespace LAMMPS_NS {
+class Fix;
 class FixPropertyGlobal;
 } // namespace LAMMPS_NS
 
@@ -65,6 +66,8 @@ private:
   // Stops when the property is defined, but with another shape than its specification's (it had been taken
   // for missing, or, for the optional massScaling, silently ignored).
   void rejectOtherShape(const ParameterSpec &spec, const char *caller);
+  // Stops naming the size of a per-type-pair property's matrix that does not match the number of atom types.
+  void rejectMatrixSize(const ParameterSpec &spec, const LAMMPS_NS::Fix *fix, const char *caller);
 
   CoefficientTable table_;
   double constant_temperature_ = 0.0;

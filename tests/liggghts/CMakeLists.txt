@@ -203,6 +203,19 @@ add_test(NAME refuse.timestep_negative COMMAND ${EXPECT} ${WORK}/refuse_timestep
          "timestep = -1 s at step 0 is outside the accepted range \\(0, 1e20\\] s"
          $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.timestep_negative -log none -echo none)
 set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
+# A per-type-pair property of another size than the atom types (copper.in's 1x1 matrices with 2 types) names
+# both sizes (it had been called "another shape than per atom type pair (found as a matrix)").
+file(WRITE ${OVERRIDES}/in.matrix_size "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
+     "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
+     "create_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 4.3e-5 0 0 units box\n"
+     "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\nvariable beta index 1\n"
+     "include ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
+     "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
+     "timestep 1\nrun 1\n")
+add_test(NAME refuse.matrix_size COMMAND ${EXPECT} ${WORK}/refuse_matrix_size
+         "property boundaryDiffusivity is a 1x1 matrix, but there are 2 atom types: it needs one value per pair of types, 'fix ID all property/global boundaryDiffusivity peratomtypepair 2 V11 V12 ... V22' \\(4 values, symmetric\\)"
+         $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.matrix_size -log none -echo none)
+set_tests_properties(refuse.matrix_size PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
