@@ -19,6 +19,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "pair_gran.h"
 #include "update.h"
 #include "variable.h"
 
@@ -186,15 +187,22 @@ void Parameters::refresh() {
 }
 
 void ContactCounts::connect() {
+  auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
+  pair_counts_ = pair && pair->contact_match("normal", "sintering");
   fix_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kContactCountName, "property/atom", "scalar", 0, 0, "sintering", false));
   if (fix_)
     return;
+  // Default value "none": LIGGGHTS then leaves the values alone. With a number it set every atom to it in the
+  // set-up of the first run, after the set-up's pair pass had counted and before the walls' pass, whose
+  // implicit dashpots then took the particles for free of contacts (the first force differed from that of any
+  // later run). The pair model counts every local and ghost atom before the values are used in a pass.
   const char *args[] = {
-      kContactCountName, "all", "property/atom", kContactCountName, "scalar", "no", "yes", "yes", "0"};
+      kContactCountName, "all", "property/atom", kContactCountName, "scalar", "no", "yes", "yes", "none"};
   modify->add_fix(9, const_cast<char **>(args));
   fix_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kContactCountName, "property/atom", "scalar", 0, 0, "sintering"));
+  fix_->set_all(0.0);
 }
 
 void ContactCounts::count() {

@@ -83,7 +83,8 @@ public:
   explicit ContactCounts(LAMMPS_NS::LAMMPS *lmp) : Pointers(lmp) {}
   void connect();
   void count(); // pair model only: loops over the pair's neighbour list, then communicates
-  double at(int atom) const { return fix_ ? fix_->vector_atom[atom] : 0.0; }
+  // 0 when the pair style does not count (not `model sintering`: then only walls are).
+  double at(int atom) const { return pair_counts_ ? fix_->vector_atom[atom] : 0.0; }
   // contactMobility of the contact of i with j (a wall contact counts as one more of i's contacts).
   double mobility(double pair_mobility, int i, int j, bool wall) const {
     return wall ? contactMobility(pair_mobility, at(i) + 1.0, 1.0)
@@ -92,6 +93,7 @@ public:
 
 private:
   LAMMPS_NS::FixPropertyAtom *fix_ = nullptr;
+  bool pair_counts_ = false; // the pair style is `model sintering`, whose passes count
 };
 
 // Calls visit(i, j, delta, rsq, radsum) for every pair of the pair style's neighbour list whose spheres
@@ -154,8 +156,10 @@ public:
     return drives_motion && !implicit && stability_check &&
            stabilityNumber(dashpot, dt, mobility) > kExplicitStabilityLimit;
   }
-  // The contact counts enter only the mass shares of the implicit dashpot and of the stability check.
-  bool needsContactCounts() const { return drives_motion && (implicit || stability_check); }
+  // The contact counts enter only the mass shares of the implicit dashpot and of the stability check (also
+  // under fix sinter/implicit, whose pair forces are not used for the motion but are the forces LIGGGHTS
+  // reports).
+  bool needsContactCounts() const { return implicit || stability_check; }
   // True when the overlap would change in one step by more than maxOverlapChange (overlapChangeRatio).
   bool jumps(double overlap_rate, double dt, double overlap, double equivalent_radius) const {
     return drives_motion && max_overlap_change > 0.0 &&

@@ -61,6 +61,23 @@ foreach(wall primitive mesh)
     set_tests_properties(sphere_wall.${wall}_dashpot_${dashpot} PROPERTIES LABELS liggghts)
   endforeach()
 endforeach()
+# The first force pass of a script (the set-up of its first run) gives a wall contact the same force as a later
+# pass at the same positions: LIGGGHTS had reset the contact counts between the set-up's pair pass and its wall
+# pass, so the wall's implicit dashpot took sphere 1 (on the wall, touching sphere 2) for free of contacts (its
+# force differed by 25 %, and a run from a restart file differed from the uninterrupted one by 1e-4).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overrides/in.wall_first_pass "units si\natom_style granular\natom_modify map array\n"
+     "boundary f f f\nnewton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1.5e-4 units box\n"
+     "create_box 1 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 1e-6 0 4.35e-5 units box\n"
+     "set atom * diameter 4.4e-5 density 8.96e15\nvariable temperature index 1323.15\nvariable eta index 0.4\n"
+     "variable beta index 1e12\ninclude ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
+     "pair_style gran model sintering tangential sintering\npair_coeff * *\n"
+     "fix wall all wall/gran model sintering tangential sintering primitive type 1 zplane -2.17e-5\n"
+     "fix integrate all nve/sphere\ntimestep 1\nrun 0\n"
+     "write_dump all custom first.dump id fx fy fz modify sort id format '%d %.17g %.17g %.17g'\nrun 0\n"
+     "write_dump all custom second.dump id fx fy fz modify sort id format '%d %.17g %.17g %.17g'\n")
+add_test(NAME sphere_wall.first_pass_counts
+         COMMAND bash -c "mkdir -p '${WORK}/wall_first_pass' && cd '${WORK}/wall_first_pass' && rm -f first.dump second.dump && $<TARGET_FILE:liggghts-sinter> -in ${CMAKE_CURRENT_BINARY_DIR}/overrides/in.wall_first_pass -log none -echo none > run.out 2>&1 && cmp first.dump second.dump && echo same")
+set_tests_properties(sphere_wall.first_pass_counts PROPERTIES LABELS liggghts PASS_REGULAR_EXPRESSION "^same\n$")
 # Walls in fix sinter/implicit: massless (beta = 1, neck averaging: exact at any dt), and with eta > 0 and
 # plain backward Euler; a moving wall and a wall of another model are refused.
 foreach(wall primitive mesh)
