@@ -31,11 +31,15 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
     if (k + 1 >= narg)
       error->fix_error(FLERR, this, (std::string("missing value after '") + arg[k] + "'").c_str());
     const std::string key = arg[k], text = arg[k + 1];
-    const double value = force->numeric(FLERR, arg[k + 1]);
+    const double value = parseNumber(text);
     auto require = [&](bool ok, const char *range) {
       if (!ok || !std::isfinite(value))
         error->fix_error(FLERR, this,
-                         (key + " = " + text + " is outside the accepted range " + range).c_str());
+                         (key + " = " + text +
+                          (std::isnan(value) ? " is not a number in the accepted range "
+                                             : " is outside the accepted range ") +
+                          range)
+                             .c_str());
     };
     if (key == "neckChange") {
       require(value > 0.0 && value < 1.0, "(0, 1)");

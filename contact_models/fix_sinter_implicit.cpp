@@ -31,10 +31,13 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
   if (igroup != 0)
     error->fix_error(FLERR, this, "must be applied to group all (every particle takes part in the solve)");
   auto readNonNegative = [&](const std::string &key, const std::string &value) {
-    const double number = force->numeric(FLERR, value.c_str());
+    const double number = parseNumber(value);
     if (!(number >= 0.0) || !std::isfinite(number))
       error->fix_error(FLERR, this,
-                       (key + " = " + value + " is outside the accepted range [0, inf)").c_str());
+                       (key + " = " + value +
+                        (std::isnan(number) ? " is not a number in the accepted range [0, inf)"
+                                            : " is outside the accepted range [0, inf)"))
+                           .c_str());
     return number;
   };
   auto readYesNo = [&](const std::string &key, const std::string &value) {
@@ -47,10 +50,13 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
       error->fix_error(FLERR, this, (std::string("missing value after '") + arg[k] + "'").c_str());
     const std::string key = arg[k], value = arg[k + 1];
     if (key == "tolerance") {
-      settings_.tolerance = force->numeric(FLERR, arg[k + 1]);
+      settings_.tolerance = parseNumber(value);
       if (!(settings_.tolerance > 0.0 && settings_.tolerance < 1.0))
         error->fix_error(FLERR, this,
-                         ("tolerance = " + value + " is outside the accepted range (0, 1)").c_str());
+                         ("tolerance = " + value +
+                          (std::isnan(settings_.tolerance) ? " is not a number in the accepted range (0, 1)"
+                                                           : " is outside the accepted range (0, 1)"))
+                             .c_str());
     } else if (key == "maxIterations") {
       // Read whole (force->inumeric's atoi wrapped 1e10 around to a negative count).
       char *end = nullptr;

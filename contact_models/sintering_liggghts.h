@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -195,6 +196,14 @@ inline ContactGeometry contactGeometry(const Coefficients &c, bool wall, double 
   const double rstar = wall ? wallEquivalentRadius(radius_i) : equivalentRadius(radius_i, radius_j);
   const double a2 = neckRadiusSquared(c, rstar, overlap);
   return {rstar, a2, std::sqrt(a2)};
+}
+
+// The number a keyword's value spells out in full (strtod; 1e999 gives inf), or NaN for any other text.
+// LIGGGHTS' force->numeric stopped on text with a message that named neither the keyword nor the value.
+inline double parseNumber(const std::string &text) {
+  char *end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0' ? value : std::nan("");
 }
 
 // Sets the time step to dt and tells the pair style and every fix (reset_dt). this_step: dt applies to the

@@ -316,7 +316,11 @@ foreach(pair "adapt_tolerance;fix bad all sinter/adapt neckChange 0 dtMin 1 dtMa
         "implicit_retry;fix bad all sinter/implicit retry maybe;retry = maybe is not one of yes, no"
         "implicit_neck_averaging;fix bad all sinter/implicit neckAveraging 1;neckAveraging = 1 is not one of yes, no"
         "implicit_max_displacement;fix bad all sinter/implicit maxDisplacement -1;maxDisplacement = -1 is outside the accepted range \\[0, inf\\)"
-        "implicit_group;group one id 1\nfix bad one sinter/implicit;must be applied to group all")
+        "implicit_group;group one id 1\nfix bad one sinter/implicit;must be applied to group all"
+        # Text for a number (LIGGGHTS' force->numeric had stopped naming neither the keyword nor the value).
+        "adapt_text;fix bad all sinter/adapt neckChange abc dtMin 1 dtMax 10;neckChange = abc is not a number in the accepted range \\(0, 1\\)"
+        "implicit_tolerance_text;fix bad all sinter/implicit tolerance 1e-8x;tolerance = 1e-8x is not a number in the accepted range \\(0, 1\\)"
+        "implicit_displacement_text;fix bad all sinter/implicit maxDisplacement nan;maxDisplacement = nan is not a number in the accepted range \\[0, inf\\)")
   list(GET pair 0 name)
   list(GET pair 1 line)
   list(GET pair 2 pattern)
