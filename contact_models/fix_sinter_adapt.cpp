@@ -12,6 +12,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair_gran.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -83,7 +84,10 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
 int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP | FixConst::PRE_FORCE; }
 
 void FixSinterAdapt::init() {
-  if (!force->pair_match("gran", 0))
+  // Its neck rates are those of the sintering law (it had taken any granular pair style, e.g. hertz, whose
+  // contacts it then timed as sintering necks).
+  auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
+  if (!pair || !pair->contact_match("normal", "sintering"))
     error->fix_error(FLERR, this, "needs pair_style gran model sintering");
   for (int k = 0; k < modify->nfix; ++k)
     if (modify->fix[k] != this && std::string(modify->fix[k]->style) == style)

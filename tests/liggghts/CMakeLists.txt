@@ -233,6 +233,21 @@ add_test(NAME refuse.matrix_size COMMAND ${EXPECT} ${WORK}/refuse_matrix_size
          "property boundaryDiffusivity is a 1x1 matrix, but there are 2 atom types: it needs one value per pair of types, 'fix ID all property/global boundaryDiffusivity peratomtypepair 2 V11 V12 ... V22' \\(4 values, symmetric\\)"
          $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.matrix_size -log none -echo none)
 set_tests_properties(refuse.matrix_size PROPERTIES LABELS liggghts)
+# fix sinter/adapt with another granular pair style (it had timed hertz contacts as sintering necks).
+file(WRITE ${OVERRIDES}/in.adapt_hertz "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
+     "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
+     "create_box 1 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 4.3e-5 0 0 units box\n"
+     "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\nvariable beta index 1\n"
+     "include ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
+     "fix m9 all property/global youngsModulus peratomtype 1e9\nfix m10 all property/global poissonsRatio peratomtype 0.3\n"
+     "fix m11 all property/global coefficientRestitution peratomtypepair 1 0.5\n"
+     "fix m12 all property/global coefficientFriction peratomtypepair 1 0.5\n"
+     "pair_style gran model hertz tangential history\npair_coeff * *\nfix integrate all nve/sphere\n"
+     "fix adapt all sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\ntimestep 1e-3\nrun 1\n")
+add_test(NAME refuse.adapt_other_pair COMMAND ${EXPECT} ${WORK}/refuse_adapt_other_pair
+         "Fix sinter/adapt \\(id adapt\\): needs pair_style gran model sintering"
+         $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.adapt_hertz -log none -echo none)
+set_tests_properties(refuse.adapt_other_pair PROPERTIES LABELS liggghts)
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
