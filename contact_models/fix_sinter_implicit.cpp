@@ -1,5 +1,6 @@
 #include "fix_sinter_implicit.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -220,7 +221,9 @@ void FixSinterImplicit::solve(double dt) {
   last_iterations_ = result.iterations;
   last_residual_ = result.residual;
   force_evaluations_ += result.iterations + 2; // the starting residual and the pair style's own pass
-  if (!result.converged || !std::isfinite(result.residual)) {
+  if (!std::isfinite(result.residual))
+    reportOverflow(result);
+  if (!result.converged) {
     std::ostringstream out;
     out << "fix sinter/implicit: conjugate gradients stopped after " << result.iterations
         << " iterations at step " << update->ntimestep << " with relative residual " << result.residual
@@ -230,6 +233,29 @@ void FixSinterImplicit::solve(double dt) {
     error->all(FLERR, out.str().c_str());
   }
   solver_comm.updateGhosts(velocity_.data());
+}
+
+void FixSinterImplicit::reportOverflow(const SolverResult &result) {
+  // The largest dashpot and sintering force of all contacts (every rank is here: the residual is a global
+  // sum).
+  double local[2] = {0.0, 0.0};
+  for (const DashpotContact &c : contacts_) {
+    local[0] = std::max({local[0], c.normalDashpot, c.tangentialDashpot});
+    local[1] = std::max(local[1], c.attraction);
+  }
+  double global[2] = {0.0, 0.0};
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  std::ostringstream out;
+  out << "fix sinter/implicit: the solve at step " << update->ntimestep
+      << " left the doubles (relative residual " << result.residual << " after " << result.iterations
+      << " iterations): its contacts have dashpots up to " << global[0]
+      << " N s/m and sintering forces up to " << global[1] << " N (Eqs. 2a, 2b; the dashpots grow like "
+      << "1 / Delta_b) at sinteringTemperature = " << parameters_.temperature()
+      << " K, whose products with the velocities overflow: sinteringTemperature, activationEnergy, "
+         "boundaryDiffusivity, atomicVolume, solidSurfaceEnergy or tangentialViscosity this far from a "
+         "material's are beyond what the solve can take (fix nve/sphere with the implicit dashpot takes "
+         "them)";
+  error->all(FLERR, out.str().c_str());
 }
 
 void FixSinterImplicit::initial_integrate(int) {

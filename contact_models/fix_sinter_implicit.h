@@ -56,6 +56,8 @@ private:
   void addContact(int i, int j, int type_j, const double *normal, double lever, double overlap,
                   double radius_j, bool tangential, double share);
   void foldGhosts(double *vector);
+  // Stops when the solve's residual is not finite, naming the largest dashpot and force and the temperature.
+  void reportOverflow(const SolverResult &result);
   void checkOverlapChanges(double dt);
   // True when a particle would move more than maxDisplacement radii over dt and may_retry; without
   // may_retry such a step stops the run with a message (the rank holding the particle reports it).

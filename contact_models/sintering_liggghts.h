@@ -58,6 +58,8 @@ public:
     return table_.at(itype, jtype);
   }
   double massScaling() const { return mass_scaling_; }
+  // Temperature of the coefficients last made [K].
+  double temperature() const { return table_.temperature(); }
 
 private:
   std::int64_t currentStep() const { return static_cast<std::int64_t>(update->ntimestep); }

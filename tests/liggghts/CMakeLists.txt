@@ -208,6 +208,11 @@ refusal_test(pair_keyword_without_value "sintering: implicitDashpot needs a valu
 # Values inside their ranges whose Delta_b (Eq. 2c) leaves the doubles (had run on with NaN forces), a
 # time step backwards (had run time backwards), and spheres placed into each other (a NaN direction at
 # coinciding centres).
+# A temperature (20 K) whose dashpots (1e275 N s/m) overflow the solve's products with a sliding velocity names
+# them and the temperature (it had been "conjugate gradients stopped after 0 iterations with relative residual inf;
+# raise maxIterations").
+refusal_test(implicit_overflow "the solve at step 1 left the doubles \\(relative residual inf after 0 iterations\\): its contacts have dashpots up to [0-9.e+]+ N s/m .* at sinteringTemperature = 20 K"
+             -var integrator quasistatic -var temperature 20 -var un0 1e-9 -var ut0 1e-9 -var eta 0.4)
 refusal_test(diffusion_underflow "at T = 10 K the diffusion parameter Delta_b = .* is 0 m\\^5/\\(N s\\)" -var temperature 10)
 file(WRITE ${OVERRIDES}/in.timestep_negative "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
      "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
