@@ -39,6 +39,10 @@ public:
     using namespace sintering;
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
+    // LIGGGHTS does not check a mesh's type against the atom types (a primitive wall's it does): its
+    // properties had been read from beyond the per-type-pair tables.
+    if (wall_ && (sidata.jtype < 1 || sidata.jtype > atom->ntypes))
+      liggghts::reportWallType(lmp, sidata.i, sidata.jtype);
     const Coefficients &c = state_.parameters.at(sidata.itype, sidata.jtype);
     liggghts::requireOverlapWithinLaw(lmp, "sintering", sidata.i, sidata.is_wall ? -1 : sidata.j,
                                       sidata.deltan, sidata.radi, sidata.radj);

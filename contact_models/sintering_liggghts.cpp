@@ -310,6 +310,14 @@ void reportUnstableDashpot(LAMMPS *lmp, const char *which, int atom_i, int atom_
   stopOnThisRank(lmp, out.str());
 }
 
+void reportWallType(LAMMPS *lmp, int i, int wall_type) {
+  std::ostringstream out;
+  out << "sintering: the wall touching atom " << lmp->atom->tag[i] << " has atom type " << wall_type
+      << ", outside the atom types [1, " << lmp->atom->ntypes
+      << "] whose properties are defined: give its fix mesh/surface a type in that range";
+  stopOnThisRank(lmp, out.str());
+}
+
 void reportOverlapBeyondLaw(LAMMPS *lmp, const char *who, int i, int j, double overlap, double largest) {
   const int *tag = lmp->atom->tag;
   std::ostringstream out;

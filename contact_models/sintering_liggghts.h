@@ -224,6 +224,9 @@ void reportUnstableDashpot(LAMMPS_NS::LAMMPS *lmp, const char *which, int atom_i
                            double dashpot, double dt, double mobility, double mass_scaling,
                            double neck_ratio);
 
+// Stops at the contact of local atom i with a wall whose atom type is not one of the simulation's.
+[[noreturn]] void reportWallType(LAMMPS_NS::LAMMPS *lmp, int i, int wall_type);
+
 // Stops at the contact of local atoms i and j (j < 0: a wall) whose overlap reached `largest`.
 [[noreturn]] void reportOverlapBeyondLaw(LAMMPS_NS::LAMMPS *lmp, const char *who, int i, int j,
                                          double overlap, double largest);

@@ -200,6 +200,13 @@ file(WRITE ${OVERRIDES}/wall_keyword_without_value.in
 refusal_test(wall_keyword_without_value "sintering: maxOverlapChange needs a value \\(a number in \\[0, inf\\), 0 = off\\)"
              -var overrides ${OVERRIDES}/wall_keyword_without_value.in)
 file(WRITE ${OVERRIDES}/pair_keyword_bad_value.in "pair_style gran model sintering tangential sintering maxOverlapChange abc\n")
+# A mesh of an atom type beyond create_box's (LIGGGHTS does not check it): its properties had been read from beyond
+# the per-type-pair tables.
+file(WRITE ${OVERRIDES}/mesh_type_beyond.in
+     "fix plane all mesh/surface file ${CMAKE_CURRENT_SOURCE_DIR}/plane.stl type 2 move 0 0 -2.1e-5\n"
+     "fix w all wall/gran model sintering tangential sintering mesh n_meshes 1 meshes plane\n")
+refusal_test(mesh_type_beyond "sintering: the wall touching atom 1 has atom type 2, outside the atom types \\[1, 1\\] whose properties are defined"
+             -var overrides ${OVERRIDES}/mesh_type_beyond.in)
 refusal_test(pair_keyword_bad_value "sintering: maxOverlapChange = abc is not a number in \\[0, inf\\), 0 = off"
              -var overrides ${OVERRIDES}/pair_keyword_bad_value.in)
 file(WRITE ${OVERRIDES}/pair_keyword_without_value.in "pair_style gran model sintering tangential sintering implicitDashpot\n")
