@@ -221,45 +221,36 @@ refusal_test(pair_keyword_without_value "sintering: implicitDashpot needs a valu
 refusal_test(implicit_overflow "the solve at step 1 left the doubles \\(relative residual inf after 0 iterations\\): its contacts have dashpots up to [0-9.e+]+ N s/m .* at sinteringTemperature = 20 K"
              -var integrator quasistatic -var temperature 20 -var un0 1e-9 -var ut0 1e-9 -var eta 0.4)
 refusal_test(diffusion_underflow "at T = 10 K the diffusion parameter Delta_b = .* is 0 m\\^5/\\(N s\\)" -var temperature 10)
-file(WRITE ${OVERRIDES}/in.timestep_negative "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
-     "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
-     "create_box 1 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 4.3e-5 0 0 units box\n"
-     "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\nvariable beta index 1\n"
-     "include ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
-     "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
-     "timestep -1\nrun 1\n")
-add_test(NAME refuse.timestep_negative COMMAND ${EXPECT} ${WORK}/refuse_timestep_negative
-         "timestep = -1 s at step 0 is outside the accepted range \\(0, 1e20\\] s"
-         $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.timestep_negative -log none -echo none)
-set_tests_properties(refuse.timestep_negative PROPERTIES LABELS liggghts)
+# Test refuse.NAME: a script of two touching 22 um copper spheres (types 1 and SECOND of TYPES) with
+# Table 1's material, then the lines given after SECOND, stops with a message matching EXPECTED.
+function(two_sphere_refusal name expected types second)
+  file(WRITE ${OVERRIDES}/in.${name} "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
+       "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
+       "create_box ${types} box\ncreate_atoms 1 single 0 0 0 units box\n"
+       "create_atoms ${second} single 4.3e-5 0 0 units box\n"
+       "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\n"
+       "variable beta index 1\ninclude ${CASES}/include/copper.in\nneighbor 4e-6 bin\n" ${ARGN})
+  add_test(NAME refuse.${name} COMMAND ${EXPECT} ${WORK}/refuse_${name} "${expected}"
+           $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.${name} -log none -echo none)
+  set_tests_properties(refuse.${name} PROPERTIES LABELS liggghts)
+endfunction()
+two_sphere_refusal(timestep_negative "timestep = -1 s at step 0 is outside the accepted range \\(0, 1e20\\] s" 1 1
+                   "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
+                   "timestep -1\nrun 1\n")
 # A per-type-pair property of another size than the atom types (copper.in's 1x1 matrices with 2 types) names
 # both sizes (it had been called "another shape than per atom type pair (found as a matrix)").
-file(WRITE ${OVERRIDES}/in.matrix_size "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
-     "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
-     "create_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 4.3e-5 0 0 units box\n"
-     "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\nvariable beta index 1\n"
-     "include ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
-     "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
-     "timestep 1\nrun 1\n")
-add_test(NAME refuse.matrix_size COMMAND ${EXPECT} ${WORK}/refuse_matrix_size
-         "property boundaryDiffusivity is a 1x1 matrix, but there are 2 atom types: it needs one value per pair of types, 'fix ID all property/global boundaryDiffusivity peratomtypepair 2 V11 V12 ... V22' \\(4 values, symmetric\\)"
-         $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.matrix_size -log none -echo none)
-set_tests_properties(refuse.matrix_size PROPERTIES LABELS liggghts)
+two_sphere_refusal(matrix_size
+                   "property boundaryDiffusivity is a 1x1 matrix, but there are 2 atom types: it needs one value per pair of types, 'fix ID all property/global boundaryDiffusivity peratomtypepair 2 V11 V12 ... V22' \\(4 values, symmetric\\)"
+                   2 2
+                   "pair_style gran model sintering tangential sintering\npair_coeff * *\nfix integrate all nve/sphere\n"
+                   "timestep 1\nrun 1\n")
 # fix sinter/adapt with another granular pair style (it had timed hertz contacts as sintering necks).
-file(WRITE ${OVERRIDES}/in.adapt_hertz "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
-     "newton off\ncommunicate single vel yes\nregion box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
-     "create_box 1 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 4.3e-5 0 0 units box\n"
-     "set atom * diameter 4.4e-5 density 8960\nvariable temperature index 1323.15\nvariable eta index 0\nvariable beta index 1\n"
-     "include ${CASES}/include/copper.in\nneighbor 4e-6 bin\n"
-     "fix m9 all property/global youngsModulus peratomtype 1e9\nfix m10 all property/global poissonsRatio peratomtype 0.3\n"
-     "fix m11 all property/global coefficientRestitution peratomtypepair 1 0.5\n"
-     "fix m12 all property/global coefficientFriction peratomtypepair 1 0.5\n"
-     "pair_style gran model hertz tangential history\npair_coeff * *\nfix integrate all nve/sphere\n"
-     "fix adapt all sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\ntimestep 1e-3\nrun 1\n")
-add_test(NAME refuse.adapt_other_pair COMMAND ${EXPECT} ${WORK}/refuse_adapt_other_pair
-         "Fix sinter/adapt \\(id adapt\\): needs pair_style gran model sintering"
-         $<TARGET_FILE:liggghts-sinter> -in ${OVERRIDES}/in.adapt_hertz -log none -echo none)
-set_tests_properties(refuse.adapt_other_pair PROPERTIES LABELS liggghts)
+two_sphere_refusal(adapt_other_pair "Fix sinter/adapt \\(id adapt\\): needs pair_style gran model sintering" 1 1
+                   "fix m9 all property/global youngsModulus peratomtype 1e9\nfix m10 all property/global poissonsRatio peratomtype 0.3\n"
+                   "fix m11 all property/global coefficientRestitution peratomtypepair 1 0.5\n"
+                   "fix m12 all property/global coefficientFriction peratomtypepair 1 0.5\n"
+                   "pair_style gran model hertz tangential history\npair_coeff * *\nfix integrate all nve/sphere\n"
+                   "fix adapt all sinter/adapt neckChange 0.01 dtMin 1e-3 dtMax 1e4\ntimestep 1e-3\nrun 1\n")
 refusal_test(overlap_beyond_radius "the overlap of the contact of atom 1 with atom 2 is h = 2.64e-05 m, as large as the radius 2.2e-05 m of the smaller sphere"
              -var h0 1.2)
 
