@@ -12,7 +12,6 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair_gran.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -35,12 +34,7 @@ FixSinterAdapt::FixSinterAdapt(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
     const double value = parseNumber(text);
     auto require = [&](bool ok, const char *range) {
       if (!ok || !std::isfinite(value))
-        error->fix_error(FLERR, this,
-                         (key + " = " + text +
-                          (std::isnan(value) ? " is not a number in the accepted range "
-                                             : " is outside the accepted range ") +
-                          range)
-                             .c_str());
+        error->fix_error(FLERR, this, rangeMessage(key, text, value, range).c_str());
     };
     if (key == "neckChange") {
       require(value > 0.0 && value < 1.0, "(0, 1)");
@@ -86,8 +80,7 @@ int FixSinterAdapt::setmask() { return FixConst::END_OF_STEP | FixConst::PRE_FOR
 void FixSinterAdapt::init() {
   // Its neck rates are those of the sintering law (it had taken any granular pair style, e.g. hertz, whose
   // contacts it then timed as sintering necks).
-  auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
-  if (!pair || !pair->contact_match("normal", "sintering"))
+  if (!sinteringPair(lmp))
     error->fix_error(FLERR, this, "needs pair_style gran model sintering");
   for (int k = 0; k < modify->nfix; ++k)
     if (modify->fix[k] != this && std::string(modify->fix[k]->style) == style)

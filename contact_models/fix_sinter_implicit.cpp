@@ -34,11 +34,7 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
   auto readNonNegative = [&](const std::string &key, const std::string &value) {
     const double number = parseNumber(value);
     if (!(number >= 0.0) || !std::isfinite(number))
-      error->fix_error(FLERR, this,
-                       (key + " = " + value +
-                        (std::isnan(number) ? " is not a number in the accepted range [0, inf)"
-                                            : " is outside the accepted range [0, inf)"))
-                           .c_str());
+      error->fix_error(FLERR, this, rangeMessage(key, value, number, "[0, inf)").c_str());
     return number;
   };
   auto readYesNo = [&](const std::string &key, const std::string &value) {
@@ -53,11 +49,7 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
     if (key == "tolerance") {
       settings_.tolerance = parseNumber(value);
       if (!(settings_.tolerance > 0.0 && settings_.tolerance < 1.0))
-        error->fix_error(FLERR, this,
-                         ("tolerance = " + value +
-                          (std::isnan(settings_.tolerance) ? " is not a number in the accepted range (0, 1)"
-                                                           : " is outside the accepted range (0, 1)"))
-                             .c_str());
+        error->fix_error(FLERR, this, rangeMessage(key, value, settings_.tolerance, "(0, 1)").c_str());
     } else if (key == "maxIterations") {
       // Read whole (force->inumeric's atoi wrapped 1e10 around to a negative count).
       char *end = nullptr;
@@ -102,8 +94,8 @@ FixSinterImplicit::FixSinterImplicit(LAMMPS *lmp, int narg, char **arg)
 int FixSinterImplicit::setmask() { return FixConst::INITIAL_INTEGRATE | FixConst::PRE_FORCE; }
 
 void FixSinterImplicit::init() {
-  auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
-  if (!pair || !pair->contact_match("normal", "sintering"))
+  PairGran *const pair = sinteringPair(lmp);
+  if (!pair)
     error->fix_error(FLERR, this, "needs pair_style gran model sintering");
   tangential_ = pair->contact_match("tangential", "sintering");
   if (!comm->ghost_velocity)

@@ -186,9 +186,13 @@ void Parameters::refresh() {
     stopOnThisRank(lmp, "sintering: at step " + std::to_string(update_step_) + ", " + table_.problem());
 }
 
+PairGran *sinteringPair(LAMMPS *lmp) {
+  auto *pair = dynamic_cast<PairGran *>(lmp->force->pair_match("gran", 0));
+  return pair && pair->contact_match("normal", "sintering") ? pair : nullptr;
+}
+
 void ContactCounts::connect() {
-  auto *pair = dynamic_cast<PairGran *>(force->pair_match("gran", 0));
-  pair_counts_ = pair && pair->contact_match("normal", "sintering");
+  pair_counts_ = sinteringPair(lmp) != nullptr;
   fix_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(kContactCountName, "property/atom", "scalar", 0, 0, "sintering", false));
   if (fix_)
@@ -249,10 +253,8 @@ void ModelState::checkSettingWords() const {
     if (k + 1 >= narg)
       lmp_->error->all(FLERR, ("sintering: " + key + " needs a value (" + accepted + ")").c_str());
     const std::string value = arg[k + 1];
-    char *end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    const bool valid = on_off ? value == "on" || value == "off"
-                              : !value.empty() && *end == '\0' && number >= 0.0 && std::isfinite(number);
+    const double number = parseNumber(value);
+    const bool valid = on_off ? value == "on" || value == "off" : number >= 0.0 && std::isfinite(number);
     if (!valid)
       lmp_->error->all(FLERR, ("sintering: " + key + " = " + value + " is not " + accepted).c_str());
   }

@@ -26,6 +26,7 @@
 namespace LAMMPS_NS {
 class Fix;
 class FixPropertyGlobal;
+class PairGran;
 } // namespace LAMMPS_NS
 
 namespace LIGGGHTS {
@@ -207,6 +208,18 @@ inline double parseNumber(const std::string &text) {
   const double value = std::strtod(text.c_str(), &end);
   return !text.empty() && *end == '\0' ? value : std::nan("");
 }
+
+// "KEY = TEXT is outside the accepted range RANGE", or "is not a number in ..." when `value` (parseNumber of
+// TEXT) is NaN.
+inline std::string rangeMessage(const std::string &key, const std::string &text, double value,
+                                const std::string &range) {
+  return key + " = " + text +
+         (std::isnan(value) ? " is not a number in the accepted range " : " is outside the accepted range ") +
+         range;
+}
+
+// The pair style when it is `pair_style gran model sintering`, else null.
+LAMMPS_NS::PairGran *sinteringPair(LAMMPS_NS::LAMMPS *lmp);
 
 // Sets the time step to dt and tells the pair style and every fix (reset_dt). this_step: dt applies to the
 // step under way, the steps before it keep their time; else from the next step on, the steps so far keep
