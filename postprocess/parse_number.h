@@ -12,11 +12,18 @@
 namespace sinter {
 
 namespace detail {
-// std::from_chars for the numbers the fast path of scan_double does not take.
-bool parse_double_fallback(const char *first, const char *last, bool negative, double &value);
+// std::from_chars for the numbers the fast path of scan_double does not take; `below_one`: the number's
+// magnitude is below 1 (an out-of-range one then rounds to zero, as strtod does).
+bool parse_double_fallback(const char *first, const char *last, bool negative, bool below_one, double &value);
 inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 inline bool is_digit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
+inline int decimal_digits(std::uint64_t n) {
+  int digits = 1;
+  for (; n >= 10; n /= 10)
+    ++digits;
+  return digits;
+}
 
 // The value of the 8 characters at `p` when all are digits (the first one most significant).
 inline bool eight_digits(const char *p, std::uint64_t &value) {
@@ -107,7 +114,9 @@ inline const char *scan_digits(const char *p, const char *limit, std::uint64_t &
     value = negative ? -v : v;
     return p;
   }
-  return detail::parse_double_fallback(mantissa_begin, p, negative, value) ? p : nullptr;
+  // mantissa * 10^exponent, with mantissa of d digits, is below 1 when d + exponent <= 0.
+  const bool below_one = mantissa == 0 || detail::decimal_digits(mantissa) + exponent <= 0;
+  return detail::parse_double_fallback(mantissa_begin, p, negative, below_one, value) ? p : nullptr;
 }
 
 // Reads the decimal integer (an optional '-', digits) that starts at `p`, like std::from_chars: returns
